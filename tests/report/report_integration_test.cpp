@@ -1,0 +1,250 @@
+// `gaitswarm report` on a real (small) `gaitswarm train` run, the page rendered by headless
+// Chromium: every plot loads, and the numbers on the page are the run's. Also an unfinished run
+// (no best.json, no history.csv, a torn journal line) and bad input (exit status 2).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Runs argv with stdout/stderr to files, in its own process group; returns the exit status,
+/// or -1 after killing the group when `timeout` passes first.
+int run(const std::vector<std::string>& argv, const fs::path& out, const fs::path& err, std::chrono::seconds timeout) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    ::unsetenv("GAITSWARM_TOKEN");
+    if (!std::freopen(out.c_str(), "w", stdout) || !std::freopen(err.c_str(), "w", stderr)) ::_exit(126);
+    std::vector<char*> a;
+    for (const auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
+    a.push_back(nullptr);
+    ::execvp(a[0], a.data());
+    ::_exit(127);
+  }
+  const auto deadline = Clock::now() + timeout;
+  int status = 0;
+  while (Clock::now() < deadline) {
+    if (::waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::this_thread::sleep_for(20ms);  // no event to wait on for a child's exit with a deadline
+  }
+  ::kill(-pid, SIGINT);
+  std::this_thread::sleep_for(2s);
+  ::kill(-pid, SIGKILL);
+  ::waitpid(pid, &status, 0);
+  return -1;
+}
+
+/// Chromium for rendering: $GAITSWARM_CHROMIUM, else chromium / chromium-browser in PATH.
+std::string find_chromium() {
+  if (const char* env = std::getenv("GAITSWARM_CHROMIUM"); env && *env) return env;
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  std::string d;
+  while (std::getline(dirs, d, ':'))
+    for (const char* name : {"chromium", "chromium-browser"})
+      if (!d.empty() && ::access((fs::path(d) / name).c_str(), X_OK) == 0) return (fs::path(d) / name).string();
+  return {};
+}
+
+std::string attr(const std::string& dom, const std::string& name) {
+  std::smatch m;
+  if (!std::regex_search(dom, m, std::regex(name + "=\"([^\"]*)\""))) return "<absent>";
+  return m[1];
+}
+
+std::string cell(const std::string& dom, const std::string& id) {
+  std::smatch m;
+  if (!std::regex_search(dom, m, std::regex("id=\"" + id + "\">([^<]*)<"))) return "<absent>";
+  return m[1];
+}
+
+std::string g6(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+class ReportRun : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    std::random_device rd;
+    dir_ = new fs::path(fs::temp_directory_path() / ("gaitswarm_report_it_" + std::to_string(::getpid()) + "_" + std::to_string(rd())));
+    fs::create_directories(*dir_);
+    const json cfg = {{"algorithm", "pclpso"},
+                      {"objective", {{"function", "rastrigin"}, {"dimension", 10}}},
+                      {"max_evaluations", 400},
+                      {"seed", 11},
+                      {"swarm", {{"groups", 2}, {"agents_per_group", 4}, {"exchange_period", 5}}},
+                      {"distributed", {{"eval_cost_ms", 0.0}, {"retry_s", 20}}}};
+    std::ofstream(*dir_ / "config.json") << cfg.dump(2);
+    train_status_ = run({GAITSWARM_BINARY, "train", (*dir_ / "config.json").string(), "--out", (*dir_ / "run").string()},
+                        *dir_ / "train.out", *dir_ / "train.log", 180s);
+  }
+  static void TearDownTestSuite() {
+    if (!::testing::UnitTest::GetInstance()->Failed()) fs::remove_all(*dir_);
+    delete dir_;
+  }
+  void SetUp() override {
+    ASSERT_EQ(train_status_, 0) << slurp(*dir_ / "train.log");
+  }
+  static const fs::path& dir() { return *dir_; }
+
+  /// `gaitswarm report ARGS...`: exit status; stderr in `err`.
+  static int report(std::vector<std::string> args, std::string* err = nullptr) {
+    args.insert(args.begin(), {GAITSWARM_BINARY, "report"});
+    const int st = run(args, *dir_ / "report.out", *dir_ / "report.err", 120s);
+    if (err) *err = slurp(*dir_ / "report.err");
+    return st;
+  }
+
+  /// Renders `html` in headless Chromium and returns the DOM after the load event.
+  static std::string render(const fs::path& html) {
+    const std::string chromium = find_chromium();
+    if (chromium.empty()) {
+      ADD_FAILURE() << "chromium not found (PATH or $GAITSWARM_CHROMIUM): install the Debian package chromium "
+                       "(scripts/install-deps.sh does); this test renders the report page with it";
+      return {};
+    }
+    const fs::path dom = html.parent_path() / "dom.html";
+    const int st = run({chromium, "--headless", "--no-sandbox", "--disable-gpu", "--user-data-dir=" + (*dir_ / "chrome").string(),
+                        "--virtual-time-budget=10000", "--dump-dom", "file://" + fs::absolute(html).string()},
+                       dom, *dir_ / "chromium.err", 120s);
+    EXPECT_EQ(st, 0) << slurp(*dir_ / "chromium.err");
+    return slurp(dom);
+  }
+
+  /// Every <img> of the rendered page loaded and reports the plotted point count.
+  static void expect_all_images_loaded(const std::string& dom, std::size_t expected_images) {
+    const std::string total = attr(dom, "data-images-total");
+    EXPECT_EQ(total, std::to_string(expected_images)) << dom.substr(0, 2000);
+    EXPECT_EQ(attr(dom, "data-images-loaded"), total);
+    std::size_t imgs = 0;
+    for (std::sregex_iterator it(dom.begin(), dom.end(), std::regex("<img [^>]*data-points=\"([0-9]+)\"")), end; it != end; ++it) {
+      ++imgs;
+      EXPECT_GT(std::stoul((*it)[1]), 0u) << (*it)[0];
+    }
+    EXPECT_EQ(imgs, expected_images);
+  }
+
+ private:
+  static inline fs::path* dir_ = nullptr;
+  static inline int train_status_ = -1;
+};
+
+TEST_F(ReportRun, PageOfAFinishedRunRendersWithEveryPlot) {
+  const fs::path run_dir = dir() / "run";
+  const fs::path html = dir() / "page" / "report.html";
+  std::string err;
+  ASSERT_EQ(report({run_dir.string(), "--out", html.string()}, &err), 0) << err;
+  ASSERT_TRUE(fs::exists(html));
+
+  // The run's own numbers, from history.csv.
+  std::ifstream csv(run_dir / "history.csv");
+  std::string line;
+  std::getline(csv, line);
+  ASSERT_EQ(line.rfind("time,group,agent,particle,iteration,fitness,cost,x0,", 0), 0u) << line;
+  std::size_t rows = 0;
+  double best = 1e300;
+  while (std::getline(csv, line)) {
+    ++rows;
+    std::stringstream f(line);
+    std::string v;
+    for (int c = 0; c <= 5; ++c) std::getline(f, v, ',');
+    best = std::min(best, std::stod(v));
+  }
+  ASSERT_GE(rows, 400u);
+
+  const std::string dom = render(html);
+  ASSERT_FALSE(dom.empty());
+  expect_all_images_loaded(dom, 2 + 10);  // fitness, per group, one per parameter
+  EXPECT_EQ(cell(dom, "summary-evaluations"), std::to_string(rows));
+  EXPECT_EQ(attr(dom, "data-evaluations"), std::to_string(rows));
+  EXPECT_EQ(cell(dom, "summary-best-fitness"), g6(best));
+  std::smatch fit;
+  ASSERT_TRUE(std::regex_search(dom, fit, std::regex("fitness\\.png\"[^>]*data-points=\"([0-9]+)\"")));
+  EXPECT_EQ(fit[1], std::to_string(rows));
+  const auto top = dom.find("id=\"top-evaluations\"");
+  ASSERT_NE(top, std::string::npos);
+  const std::string table = dom.substr(top, dom.find("</table>", top) - top);
+  std::size_t trs = 0;
+  for (auto p = table.find("<tr>"); p != std::string::npos; p = table.find("<tr>", p + 1)) ++trs;
+  EXPECT_EQ(trs, 1u + 20u);  // header + top 20
+  EXPECT_NE(table.find(g6(best)), std::string::npos);
+  EXPECT_NE(dom.find("id=\"gait-missing\""), std::string::npos);
+  EXPECT_NE(dom.find("pclpso"), std::string::npos);
+}
+
+TEST_F(ReportRun, UnfinishedRunWithTornJournal) {
+  const fs::path copy = dir() / "unfinished";
+  fs::copy(dir() / "run", copy, fs::copy_options::recursive);
+  for (const char* f : {"best.json", "history.csv", "progress.json"}) fs::remove(copy / f);
+  // Cut the last journal line in the middle, as a crash during a write would.
+  const fs::path j0 = copy / "evaluations_g0.jsonl";
+  std::string text = slurp(j0);
+  ASSERT_GT(text.size(), 100u);
+  text.resize(text.size() - 40);
+  std::ofstream(j0, std::ios::binary | std::ios::trunc) << text;
+  std::size_t evaluated = 0;
+  for (const char* f : {"evaluations_g0.jsonl", "evaluations_g1.jsonl"}) {
+    std::ifstream in(copy / f);
+    std::string line;
+    while (std::getline(in, line))
+      if (!in.eof() && json::parse(line).at("evaluated").get<bool>()) ++evaluated;
+  }
+  std::string err;
+  ASSERT_EQ(report({copy.string()}, &err), 0) << err;
+  const fs::path html = copy / "report.html";
+  const std::string page = slurp(html);
+  EXPECT_NE(page.find("best.json is missing"), std::string::npos);
+  EXPECT_NE(page.find("history.csv is missing"), std::string::npos);
+  EXPECT_NE(page.find("torn last line"), std::string::npos);
+  EXPECT_EQ(cell(page, "summary-evaluations"), std::to_string(evaluated));
+  const std::string dom = render(html);
+  ASSERT_FALSE(dom.empty());
+  expect_all_images_loaded(dom, 2 + 10);
+}
+
+TEST_F(ReportRun, BadInputExitsWithStatusTwo) {
+  std::string err;
+  EXPECT_EQ(report({(dir() / "no-such-dir").string()}, &err), 2);
+  EXPECT_NE(err.find("is not a directory"), std::string::npos) << err;
+  fs::create_directories(dir() / "empty");
+  EXPECT_EQ(report({(dir() / "empty").string()}, &err), 2);
+  EXPECT_NE(err.find("not a gaitswarm run directory"), std::string::npos) << err;
+  fs::create_directories(dir() / "broken");
+  std::ofstream(dir() / "broken" / "best.json") << "{\"cost\": ";
+  EXPECT_EQ(report({(dir() / "broken").string()}, &err), 2);
+  EXPECT_NE(err.find("best.json"), std::string::npos) << err;
+  std::ofstream(dir() / "broken" / "best.json") << "{}";
+  std::ofstream(dir() / "broken" / "history.csv") << "not,a,history\n1,2,3\n";
+  EXPECT_EQ(report({(dir() / "broken").string()}, &err), 2);
+  EXPECT_NE(err.find("history.csv"), std::string::npos) << err;
+  EXPECT_EQ(report({}, &err), 2);
+  EXPECT_NE(err.find("RUN_DIR"), std::string::npos) << err;
+}
+
+}  // namespace
