@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config git python3
   libeigen3-dev libboost-dev libboost-system-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libode-dev libcli11-dev libpagmo-dev libssl-dev
-  clang gnuplot-nox
+  clang gnuplot-nox chromium
 )
 missing=()
 for p in "${packages[@]}"; do
