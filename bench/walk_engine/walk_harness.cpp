@@ -12,6 +12,8 @@
 // with the HeadingEstimator (gyro yaw; --absolute-yaw adds the sim's torso yaw like myorien) and
 // follow_line(); --no-steer walks open loop.
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <fstream>
@@ -82,6 +84,8 @@ std::vector<we::Waypoint> parse_waypoints(const std::string& text) {
 
 struct Result {
   double distance = 0, time = 0, yaw = 0, lateral = 0;
+  double turned = 0;  ///< torso yaw change since the walk start, unwrapped, rad
+  double path = 0;    ///< length of the torso path sampled every 0.2 s, m
   bool fell = false;
 };
 
@@ -109,6 +113,11 @@ int main(int argc, char** argv) {
   app.add_option("--csv", csv, "telemetry of the first trial");
   std::string waypoints_text;
   bool no_steer = false, absolute_yaw = false;
+  std::string physics = "exact";
+  bool joint_ranges = false;
+  app.add_flag("--joint-ranges", joint_ranges, "print each leg joint's measured range and cycles near a stop (first trial)");
+  app.add_option("--physics", physics, "simulator physics: exact or fast (as gaitswarm sim --physics)")
+      ->check(CLI::IsMember({"exact", "fast"}));
   app.add_option("--waypoints", waypoints_text, "x,y;x,y;... targets relative to the start (start heading = +x)");
   app.add_flag("--no-steer", no_steer, "straight walk without heading control");
   app.add_flag("--absolute-yaw", absolute_yaw, "feed the sim's torso yaw to the heading estimator (like myorien)");
@@ -125,12 +134,14 @@ int main(int argc, char** argv) {
   if (!csv.empty()) {
     out.open(csv);
     out << "t phase support step com_x com_y zmp_x zmp_y cop_x cop_y swing_x swing_z torso_x torso_y torso_z "
-           "lf_x lf_y rf_x rf_y comm_x comm_y lfm_x lfm_y rfm_x rfm_y yaw_est yaw_true\n";
+           "lf_x lf_y rf_x rf_y comm_x comm_y lfm_x lfm_y rfm_x rfm_y yaw_est yaw_true saturated lfm_z rfm_z\n";
   }
   int falls = 0;
-  double sum_speed = 0;
+  double sum_speed = 0, min_speed = 1e9, max_speed = 0, sum_turn_rate = 0, sum_path = 0;
   for (int trial = 0; trial < trials; ++trial) {
-    sim::World world;
+    sim::WorldParams wp;
+    wp.physics = physics == "fast" ? sim::PhysicsMode::Fast : sim::PhysicsMode::Exact;
+    sim::World world(wp);
     const int id = world.add_robot(params.robot_type);
     const Eigen::Vector3d start(-10 + noise_xy * u(rng), noise_xy * u(rng), 0.40);
     world.place_robot(id, start, -std::numbers::pi / 2 + noise_yaw * u(rng));
@@ -138,10 +149,14 @@ int main(int argc, char** argv) {
     std::deque<we::JointArray> pending;  // replies waiting to be applied (server delay)
     Result res;
     double walk_start = -1;
-    Eigen::Vector3d p0;
+    Eigen::Vector3d p0 = Eigen::Vector3d::Zero(), p_last = Eigen::Vector3d::Zero();
     we::HeadingEstimator heading;
     we::WaypointFollower follower(waypoints);
     double yaw_est = 0, yaw_true = 0;
+    std::array<double, nao::kJointCount> q_min, q_max, near_stop{};
+    q_min.fill(1e9);
+    q_max.fill(-1e9);
+    int walking_cycles = 0;
     const double settle = 1.0;
     for (int k = 0;; ++k) {
       if (pending.size() == 2) {
@@ -161,6 +176,7 @@ int main(int argc, char** argv) {
         if (walk_start < 0) {
           walk_start = t;
           p0 = sense.torso.translation();
+          p_last = p0;
         }
         if (!waypoints.empty()) {
           req = follower.update(we::Pose2{pose.x - p0.x(), pose.y - p0.y(), pose.yaw});
@@ -184,6 +200,11 @@ int main(int argc, char** argv) {
       }
       const auto o = engine.update(sensors, req);
       pending.push_back(o.velocity);
+      int saturated = 0;  // bit mask (nao::Joint index) of joints commanded at their max speed
+      for (const auto& ji : nao::joints()) {
+        const auto i = static_cast<std::size_t>(nao::index(ji.joint));
+        if (std::abs(o.velocity[i]) >= nao::robot_type(params.robot_type).max_speed(ji.joint) - 1e-9) saturated |= 1 << i;
+      }
       const Eigen::Vector3d p = sense.torso.translation();
       if (out.is_open() && trial == 0) {
         const auto& tl = o.telemetry;
@@ -195,7 +216,7 @@ int main(int argc, char** argv) {
             << tl.right_foot.x << ' ' << tl.right_foot.y << ' ' << (tl.com_measured ? tl.com_measured->x() : NAN)
             << ' ' << (tl.com_measured ? tl.com_measured->y() : NAN) << ' ' << tl.left_measured.x << ' '
             << tl.left_measured.y << ' ' << tl.right_measured.x << ' ' << tl.right_measured.y << ' ' << yaw_est << ' '
-            << yaw_true << '\n';
+            << yaw_true << ' ' << saturated << ' ' << tl.left_measured_z << ' ' << tl.right_measured_z << '\n';
       }
       if (p.z() < 0.25) {
         res.fell = true;
@@ -205,18 +226,50 @@ int main(int argc, char** argv) {
         res.distance = (p - p0).head<2>().norm();
         res.lateral = p.y() - p0.y();
         const Eigen::Vector3d fwd = sense.torso.linear() * Eigen::Vector3d::UnitY();
-        res.yaw = std::atan2(fwd.y(), fwd.x());
+        const double yaw_now = std::atan2(fwd.y(), fwd.x());
+        if (res.time > 0) res.turned += std::remainder(yaw_now - res.yaw, 2 * std::numbers::pi);
+        res.yaw = yaw_now;
+        if (k % 10 == 0) {
+          res.path += (p - p_last).head<2>().norm();
+          p_last = p;
+        }
+      }
+      if (joint_ranges && trial == 0 && walk_start >= 0) {
+        ++walking_cycles;
+        for (const auto& ji : nao::joints()) {
+          const auto i = static_cast<std::size_t>(nao::index(ji.joint));
+          const double q = sense.joint_angle[i] * 180 / std::numbers::pi;
+          q_min[i] = std::min(q_min[i], q);
+          q_max[i] = std::max(q_max[i], q);
+          if (q < ji.min_deg + 1 || q > ji.max_deg - 1) near_stop[i] += 1;
+        }
       }
       const bool finished = !waypoints.empty() && follower.done() && engine.phase() == we::WalkPhase::Standing;
       if (res.fell || res.distance >= distance || res.time >= max_time || (finished && res.time > 1.0)) break;
     }
+    if (joint_ranges && trial == 0) {
+      for (const auto& ji : nao::joints()) {
+        const auto i = static_cast<std::size_t>(nao::index(ji.joint));
+        if (ji.joint < nao::Joint::LHipYawPitch || ji.joint > nao::Joint::RAnkleRoll) continue;
+        std::cout << "joint " << ji.perceptor << " range_deg " << q_min[i] << " .. " << q_max[i] << " stops "
+                  << ji.min_deg << " .. " << ji.max_deg << " near_stop_fraction "
+                  << near_stop[i] / std::max(1, walking_cycles) << "\n";
+      }
+    }
     falls += res.fell ? 1 : 0;
     const double speed = res.time > 0 ? res.distance / res.time : 0;
     sum_speed += speed;
+    min_speed = std::min(min_speed, speed);
+    sum_turn_rate += res.time > 0 ? res.turned / res.time : 0;
+    sum_path += res.path;
+    max_speed = std::max(max_speed, speed);
     std::cout << "trial " << trial << " distance_m " << res.distance << " time_s " << res.time << " speed_mps "
               << speed << " yaw_deg " << res.yaw * 180 / std::numbers::pi << " lateral_m " << res.lateral
-              << " fell " << res.fell << "\n";
+              << " turned_deg " << res.turned * 180 / std::numbers::pi << " path_m " << res.path << " fell " << res.fell
+              << "\n";
   }
-  std::cout << "summary trials " << trials << " falls " << falls << " mean_speed_mps " << sum_speed / trials << "\n";
+  std::cout << "summary physics " << physics << " trials " << trials << " falls " << falls << " mean_speed_mps "
+            << sum_speed / trials << " min_speed_mps " << min_speed << " max_speed_mps " << max_speed << " mean_turn_rate_dps "
+            << sum_turn_rate / trials * 180 / std::numbers::pi << " mean_path_m " << sum_path / trials << "\n";
   return 0;
 }

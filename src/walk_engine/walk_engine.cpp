@@ -156,6 +156,7 @@ void WalkEngine::measure(const SensorData& s, Telemetry& tel) const {
     const Eigen::Vector3d p = feet[static_cast<std::size_t>(k)].translation();
     const Eigen::Vector3d fwd = feet[static_cast<std::size_t>(k)].linear() * Eigen::Vector3d::UnitY();
     (k == 0 ? tel.left_measured : tel.right_measured) = Pose2{p.x(), p.y(), std::atan2(fwd.y(), fwd.x())};
+    (k == 0 ? tel.left_measured_z : tel.right_measured_z) = p.z();
   }
   const Eigen::Vector3d com = torso * nao::body_com(params_.robot_type, q[0], q[1], get(s.joints, Joint::LShoulderPitch),
                                                     get(s.joints, Joint::RShoulderPitch));

@@ -50,6 +50,7 @@ struct Telemetry {
   std::optional<Eigen::Vector2d> cop_measured;  ///< COP of the foot sensors on the measured feet, m
   std::optional<Eigen::Vector2d> com_measured;  ///< whole-body COM from FK (nao::body_com), m
   Pose2 left_measured, right_measured;          ///< feet from FK, anchored on the support foot
+  double left_measured_z = 0, right_measured_z = 0;  ///< sole heights from FK (same anchor), m
   double swing_x = 0;                  ///< swing foot progress along the step (support-foot x), m
   double swing_z = 0;                  ///< swing foot height, m
   Pose2 left_foot, right_foot;         ///< planned feet
