@@ -132,6 +132,11 @@ std::error_code Agent::on_params(const net::Params& p) {
       Rng rng(derive_seed(seed_, 0));
       particle_ = pso::make_particle(static_cast<std::size_t>(slot_), k, backend_->box(), backend_->init_box(),
                                      config_->run.clpso, rng, std::int64_t{group_} * static_cast<std::int64_t>(k) + slot_);
+      if (group_ == 0 && slot_ == 0) {
+        if (auto start = backend_->start_point(); start && start->size() == particle_->position.size() &&
+                                                  backend_->box().contains(*start))
+          particle_->position = *start;
+      }
       if (!evaluating_) evaluate(0);
     } else {
       particle_ = p.state.get<pso::Particle>();

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "agent_client/nao_backend.hpp"
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/pso/benchmark_functions.hpp"
 
@@ -50,12 +51,10 @@ class FunctionBackend final : public FitnessBackend {
 
 }  // namespace
 
-std::unique_ptr<FitnessBackend> make_backend(const TrainConfig& config, const SimulatorEndpoint&) {
+std::unique_ptr<FitnessBackend> make_backend(const TrainConfig& config, const SimulatorEndpoint& sim) {
   const auto& o = config.run.objective;
   if (o.is_gait()) {
-    // The NAO episode backend (walk engine + fitness episode on a simulator at `sim`) plugs in
-    // here: return std::make_unique<NaoEpisodeBackend>(config, sim);
-    throw ConfigError("objective.function \"gait\": the NAO episode backend is not available in this build yet");
+    return make_nao_backend(config, sim);
   }
   try {
     return std::make_unique<FunctionBackend>(o, config.distributed.eval_cost_ms);

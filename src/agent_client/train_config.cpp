@@ -31,6 +31,13 @@ TrainConfig parse_train_config(const nlohmann::json& j, const std::string& sourc
     d.finish();
     rest.erase("distributed");
   }
+  if (rest.contains("simulator")) {
+    ConfigReader d(rest.at("simulator"), source, "simulator");
+    d.read("physics", c.simulator.physics, {"fast", "exact"});
+    d.read("rcssserver3d", c.simulator.rcssserver3d);
+    d.finish();
+    rest.erase("simulator");
+  }
   ConfigReader r(rest, source);
   c.run = optim::read_run_config(r);
   if (c.run.algorithm != optim::Algorithm::pclpso && c.run.algorithm != optim::Algorithm::clpso) {

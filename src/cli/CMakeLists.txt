@@ -1,11 +1,11 @@
 add_executable(gaitswarm
-  main.cpp
+  main.cpp own_simulator.cpp
   probe_cmd.cpp sim_cmd.cpp walk_cmd.cpp eval_cmd.cpp train_cmd.cpp
   master_cmd.cpp swap_cmd.cpp agent_cmd.cpp compare_cmd.cpp report_cmd.cpp)
 target_include_directories(gaitswarm PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gaitswarm PRIVATE gaitswarm::warnings CLI11::CLI11 gaitswarm::common gaitswarm::nao)
 # Every area library that exists is linked into the one executable.
-foreach(area simspark sim walk_engine fitness pso optim net master slave_swap agent_client)
+foreach(area simspark sim walk_engine fitness pso optim net master slave_swap agent_client report)
   if(TARGET gaitswarm::${area})
     target_link_libraries(gaitswarm PRIVATE gaitswarm::${area})
   endif()

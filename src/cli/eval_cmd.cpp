@@ -1,9 +1,5 @@
 // `gaitswarm eval`: the paper's test protocols (Tao et al. 2021 Tables 2 and 3) for one gait.
 // Without --host it starts its own `gaitswarm sim --training` on free ports and stops it after.
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -18,10 +14,10 @@
 #include <numbers>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/own_simulator.hpp"
 #include "gaitswarm/common/config.hpp"
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/common/log.hpp"
@@ -29,16 +25,16 @@
 #include "gaitswarm/fitness/config.hpp"
 #include "gaitswarm/fitness/episode.hpp"
 #include "gaitswarm/fitness/protocol.hpp"
+#include "gaitswarm/walk_engine/parameter_files.hpp"
 #include "gaitswarm/walk_engine/parameters.hpp"
 
-extern char** environ;
 
 namespace gaitswarm::cli {
 namespace {
 
 struct EvalOptions {
   std::string params_file;
-  std::string table_file = "configs/walk/parameters.json";
+  std::string table_file;
   std::string fitness_file;
   std::string protocol = "straight";
   int trials = 100;
@@ -50,76 +46,7 @@ struct EvalOptions {
   std::uint64_t seed = 1;
   double time_limit = 60.0;
   double distance = 15.0;
-};
-
-// A `gaitswarm sim` child process, stopped (SIGTERM, then SIGKILL) on destruction.
-class SimProcess {
- public:
-  SimProcess() {
-    dir_ = std::filesystem::temp_directory_path() / ("gaitswarm-eval-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-    port_file_ = (dir_ / "ports.json").string();
-    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-    std::vector<std::string> args{self, "sim", "--agent-port", "0", "--server-port", "0", "--port-file", port_file_, "--training"};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    const std::string log = (dir_ / "sim.log").string();
-    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-    const int rc = posix_spawn(&pid_, self.c_str(), &fa, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&fa);
-    if (rc != 0) throw std::runtime_error("cannot start gaitswarm sim");
-  }
-  ~SimProcess() {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGTERM);
-      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
-      int status = 0;
-      while (::waitpid(pid_, &status, WNOHANG) == 0) {
-        if (std::chrono::steady_clock::now() > deadline) {
-          ::kill(pid_, SIGKILL);
-          ::waitpid(pid_, &status, 0);
-          break;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));  // polling a child's exit
-      }
-    }
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-  }
-  SimProcess(const SimProcess&) = delete;
-  SimProcess& operator=(const SimProcess&) = delete;
-
-  // Waits (with a deadline) for the port file; returns {agent, monitor}.
-  std::pair<int, int> ports(std::chrono::seconds timeout) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < deadline) {
-      int status = 0;
-      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        throw std::runtime_error("gaitswarm sim exited before binding its ports");
-      }
-      std::ifstream in(port_file_);
-      if (in) {
-        try {
-          const auto j = nlohmann::json::parse(in);
-          return {j.at("agent_port").get<int>(), j.at("monitor_port").get<int>()};
-        } catch (const std::exception&) {
-          // partially written: try again
-        }
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling a file another process writes
-    }
-    throw std::runtime_error("gaitswarm sim did not write its port file in time");
-  }
-
- private:
-  pid_t pid_ = -1;
-  std::filesystem::path dir_;
-  std::string port_file_;
+  std::string physics = "fast";
 };
 
 class Progress {
@@ -172,10 +99,13 @@ void print_table(const fitness::ProtocolParams& p, const std::vector<fitness::Pr
 
 int run_eval(const EvalOptions& o) {
   auto log = gaitswarm::logger("eval");
-  walk_engine::WalkParameters walk;
-  if (!o.params_file.empty()) walk = walk_engine::load_walk_parameters(o.params_file, walk_engine::load_parameter_table(o.table_file));
-  fitness::FitnessConfig fc;
-  if (!o.fitness_file.empty()) fc = fitness::load_fitness_config(o.fitness_file);
+  const auto dir = walk_engine::find_config_dir();
+  const auto table = walk_engine::load_parameter_table(o.table_file.empty() ? dir / "walk/parameters.json" : std::filesystem::path(o.table_file));
+  const auto defaults = walk_engine::load_walk_parameters(dir / "walk/default.json", table);
+  const walk_engine::WalkParameters walk =
+      o.params_file.empty() ? defaults : walk_engine::load_walk_parameter_file(o.params_file, defaults, table);
+  const fitness::FitnessConfig fc =
+      fitness::load_fitness_config(o.fitness_file.empty() ? dir / "fitness/f1.json" : std::filesystem::path(o.fitness_file));
 
   fitness::ProtocolParams pp;
   pp.protocol = o.protocol == "turn" ? fitness::Protocol::Turn : fitness::Protocol::Straight;
@@ -187,7 +117,7 @@ int run_eval(const EvalOptions& o) {
   pp.distance = o.distance;
   pp.turn_distance = o.distance;
 
-  std::unique_ptr<SimProcess> sim;
+  std::unique_ptr<OwnSimulator> sim;
   fitness::RunnerOptions ro;
   ro.fitness = fc;
   ro.agent.robot_type = walk.robot_type;
@@ -195,8 +125,8 @@ int run_eval(const EvalOptions& o) {
   ro.agent.sync_mode = true;
   ro.agent.read_timeout = std::chrono::milliseconds(static_cast<long>(fc.episode.frame_timeout * 1000));
   if (o.host.empty()) {
-    sim = std::make_unique<SimProcess>();
-    const auto [agent_port, monitor_port] = sim->ports(std::chrono::seconds(20));
+    sim = std::make_unique<OwnSimulator>(o.physics);
+    const int agent_port = sim->agent_port(), monitor_port = sim->monitor_port();
     ro.agent.host = ro.trainer.host = "127.0.0.1";
     ro.agent.port = static_cast<std::uint16_t>(agent_port);
     ro.trainer.port = static_cast<std::uint16_t>(monitor_port);
@@ -264,9 +194,13 @@ int run_eval(const EvalOptions& o) {
 void add_eval(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<EvalOptions>();
   auto* sub = app.add_subcommand("eval", "test protocols of the paper: straight 15 m (Table 2), turns (Table 3)");
-  sub->add_option("--params", o->params_file, "walk parameter file (configs/walk/*.json); default: built-in defaults");
-  sub->add_option("--param-table", o->table_file, "optimised parameters' table")->capture_default_str();
-  sub->add_option("--fitness-config", o->fitness_file, "episode/fitness config (configs/fitness/f1.json)");
+  sub->add_option("--params", o->params_file,
+                  "walk config, training result best.json or {name: value}; overlays configs/walk/default.json");
+  sub->add_option("--table", o->table_file, "optimised parameters' table (default configs/walk/parameters.json)");
+  sub->add_option("--fitness-config", o->fitness_file, "episode/fitness config (default configs/fitness/f1.json)");
+  sub->add_option("--physics", o->physics, "physics of the own simulator (without --host): fast or exact")
+      ->check(CLI::IsMember({"exact", "fast"}))
+      ->capture_default_str();
   sub->add_option("--protocol", o->protocol, "straight or turn")->check(CLI::IsMember({"straight", "turn"}))->capture_default_str();
   sub->add_option("--trials", o->trials, "trials (per angle)")->check(CLI::Range(1, 100000))->capture_default_str();
   sub->add_option("--angles", o->angles_deg, "turn angles, degrees")->delimiter(',')->check(CLI::Range(-180.0, 180.0));

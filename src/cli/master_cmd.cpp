@@ -32,7 +32,9 @@ void add_master(CLI::App& app, int& exit_code) {
     o.resume = a->resume;
     o.port_file = a->port_file;
     try {
-      o.parameter_names = agent_client::make_backend(o.config)->parameter_names();
+      std::shared_ptr<agent_client::FitnessBackend> backend = agent_client::make_backend(o.config);
+      o.parameter_names = backend->parameter_names();
+      o.describe = [backend](const std::vector<double>& x) { return backend->describe(x); };
     } catch (const ConfigError&) {
       // Backend not available on this host: best.json falls back to x0..x(D-1).
     }

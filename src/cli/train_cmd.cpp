@@ -15,6 +15,10 @@
 #include <iostream>
 #include <memory>
 #include <thread>
+#include <utility>  // before Asio: Boost 1.74 awaitable.hpp uses std::exchange without it
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
 
 #include "cli/commands.hpp"
 #include "gaitswarm/agent_client/fitness_backend.hpp"
@@ -38,6 +42,8 @@ struct Proc {
   std::string name;             // "master", "swap0", "agent0.3"
   std::vector<std::string> args;  // without --resume / --listen
   std::string listen;           // "127.0.0.1:PORT" once known (restarts keep the port)
+  bool daemon = true;           // a gaitswarm daemon (gets --listen/--resume/--token-file); false: a simulator
+  std::string exe;              // program to run; empty = this executable
   pid_t pid = -1;
   int restarts = 0;
   bool done = false;
@@ -52,11 +58,13 @@ class Supervisor {
   }
 
   void spawn(Proc& p, bool resume) {
-    std::vector<std::string> argv{exe_.string()};
+    std::vector<std::string> argv{p.exe.empty() ? exe_.string() : p.exe};
     argv.insert(argv.end(), p.args.begin(), p.args.end());
-    if (!p.listen.empty()) argv.insert(argv.end(), {"--listen", p.listen});
-    if (resume) argv.emplace_back("--resume");
-    argv.insert(argv.end(), token_args_.begin(), token_args_.end());
+    if (p.daemon) {
+      if (!p.listen.empty()) argv.insert(argv.end(), {"--listen", p.listen});
+      if (resume) argv.emplace_back("--resume");
+      argv.insert(argv.end(), token_args_.begin(), token_args_.end());
+    }
     const std::string log = (dir_ / "logs" / (p.name + ".log")).string();
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error("fork failed");
@@ -71,7 +79,7 @@ class Supervisor {
       std::vector<char*> cargv;
       for (auto& s : argv) cargv.push_back(s.data());
       cargv.push_back(nullptr);
-      ::execv(cargv[0], cargv.data());
+      ::execvp(cargv[0], cargv.data());
       ::_exit(127);
     }
     p.pid = pid;
@@ -95,6 +103,25 @@ class Supervisor {
     throw std::runtime_error(p.name + " did not report its port within " + std::to_string(timeout_s) + " s");
   }
 
+  /// Waits for a `gaitswarm sim --port-file` JSON while `p` lives; returns {agent, monitor}.
+  std::pair<int, int> wait_sim_ports(const fs::path& file, Proc& p, double timeout_s) {
+    const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
+    while (Clock::now() < deadline) {
+      try {
+        const auto j = nlohmann::json::parse(agent_client::read_file(file));
+        return {j.at("agent_port").get<int>(), j.at("monitor_port").get<int>()};
+      } catch (const std::exception&) {
+        // not written yet, or partially
+      }
+      int status = 0;
+      if (::waitpid(p.pid, &status, WNOHANG) == p.pid)
+        throw std::runtime_error(p.name + " exited during start-up; see " + (dir_ / "logs" / (p.name + ".log")).string());
+      if (g_signal) throw std::runtime_error("interrupted during start-up");
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling a file: no event to wait on
+    }
+    throw std::runtime_error(p.name + " did not report its ports within " + std::to_string(timeout_s) + " s");
+  }
+
   void write_pids() {
     nlohmann::json j = nlohmann::json::object();
     for (const auto* p : all_) j[p->name] = {{"pid", p->pid}, {"restarts", p->restarts}, {"done", p->done}};
@@ -106,6 +133,15 @@ class Supervisor {
   std::vector<std::string> token_args_;
   fs::path exe_;
 };
+
+/// A TCP port on 127.0.0.1 that was free a moment ago (for programs that cannot bind port 0 and
+/// report it, such as rcssserver3d).
+int free_tcp_port() {
+  namespace asio = boost::asio;
+  asio::io_context io;
+  asio::ip::tcp::acceptor acc(io, asio::ip::tcp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
+  return acc.local_endpoint().port();
+}
 
 std::string fmt_duration(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
@@ -163,6 +199,12 @@ int run_train(const TrainArgs& a) {
                  "--port-file", (dir / "master.port").string()};
   std::vector<Proc> swaps(static_cast<std::size_t>(groups));
   std::vector<Proc> agents(static_cast<std::size_t>(groups * k));
+  // Gait runs: one simulator per agent (sync mode steps only when every agent of a server has
+  // replied, so agents sharing one would stall each other between evaluations).
+  const bool gait = config.run.objective.is_gait();
+  std::vector<Proc> sims(gait ? agents.size() : 0);
+  std::vector<std::pair<int, int>> sim_ports(sims.size());
+  for (auto& sp : sims) sup.all_.push_back(&sp);
   sup.all_.push_back(&master);
   for (auto& s : swaps) sup.all_.push_back(&s);
   for (auto& ag : agents) sup.all_.push_back(&ag);
@@ -173,6 +215,30 @@ int run_train(const TrainArgs& a) {
       if (p->pid > 0 && !p->done) ::kill(p->pid, sig);
   };
   try {
+    for (std::size_t i = 0; i < sims.size(); ++i) {
+      auto& sp = sims[i];
+      sp.name = "sim" + std::to_string(i / static_cast<std::size_t>(k)) + "." + std::to_string(i % static_cast<std::size_t>(k));
+      sp.daemon = false;
+      if (!config.simulator.rcssserver3d.empty()) {
+        sim_ports[i] = {free_tcp_port(), free_tcp_port()};
+        sp.exe = config.simulator.rcssserver3d;
+        sp.args = {"--agent-port", std::to_string(sim_ports[i].first), "--server-port", std::to_string(sim_ports[i].second)};
+        sup.spawn(sp, false);
+        continue;
+      }
+      const fs::path pf = dir / (sp.name + ".ports.json");
+      fs::remove(pf);
+      sp.args = {"sim", "--agent-port", "0", "--server-port", "0", "--port-file", pf.string(), "--training",
+                 "--physics", config.simulator.physics, "--seed", std::to_string(agent_client::derive_seed(config.run.seed, 7, i) % 1000000)};
+      sup.spawn(sp, false);
+    }
+    for (std::size_t i = 0; i < sims.size() && config.simulator.rcssserver3d.empty(); ++i) {
+      auto& sp = sims[i];
+      sim_ports[i] = sup.wait_sim_ports(dir / (sp.name + ".ports.json"), sp, 30);
+      // A restarted simulator comes back on the same ports.
+      sp.args[2] = std::to_string(sim_ports[i].first);
+      sp.args[4] = std::to_string(sim_ports[i].second);
+    }
     fs::remove(dir / "master.port");
     master.listen = "127.0.0.1:0";
     sup.spawn(master, resume);
@@ -194,6 +260,10 @@ int run_train(const TrainArgs& a) {
         auto& ag = agents[static_cast<std::size_t>(g * k + i)];
         ag.name = "agent" + std::to_string(g) + "." + std::to_string(i);
         ag.args = {"agent", "--swap", s.listen, "--retry", std::to_string(config.distributed.retry_s)};
+        if (gait) {
+          const auto& [ap, mp] = sim_ports[static_cast<std::size_t>(g * k + i)];
+          ag.args.insert(ag.args.end(), {"--host", "127.0.0.1", "--port", std::to_string(ap), "--monitor-port", std::to_string(mp)});
+        }
         sup.spawn(ag, false);
       }
     }
@@ -206,7 +276,7 @@ int run_train(const TrainArgs& a) {
   log->info("run directory {}: master {}, {} groups x {} agents", dir.string(), master.listen, groups, k);
 
   const bool live = ::isatty(2) != 0;
-  bool stopping = false, master_ok = false;
+  bool stopping = false, master_ok = false, sims_stopping = false;
   std::optional<Clock::time_point> stop_at;
   auto last_print = Clock::now() - std::chrono::seconds(10);
   double last_evals = 0;
@@ -233,7 +303,7 @@ int run_train(const TrainArgs& a) {
           stopping = true;
           stop_at = Clock::now();
         }
-      } else if (!stopping && !clean && p->restarts < a.max_restarts) {
+      } else if (!stopping && !sims_stopping && !clean && p->restarts < a.max_restarts) {
         ++p->restarts;
         log->warn("{} died ({}); restarting ({} of {})", p->name,
                   WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status)) : "exit " + std::to_string(WEXITSTATUS(status)),
@@ -244,6 +314,13 @@ int run_train(const TrainArgs& a) {
     }
     const bool all_done = std::all_of(sup.all_.begin(), sup.all_.end(), [](const Proc* p) { return p->done; });
     if (all_done) break;
+    // The simulators serve the daemons: stop them once every daemon has finished.
+    const bool daemons_done = std::all_of(sup.all_.begin(), sup.all_.end(), [](const Proc* p) { return p->done || !p->daemon; });
+    if (daemons_done && !sims_stopping) {
+      sims_stopping = true;
+      for (auto& sp : sims)
+        if (sp.pid > 0 && !sp.done) ::kill(sp.pid, SIGTERM);
+    }
     if (stopping && stop_at && Clock::now() - *stop_at > std::chrono::seconds(10)) kill_all(SIGTERM);
     if (stopping && stop_at && Clock::now() - *stop_at > std::chrono::seconds(15)) kill_all(SIGKILL);
     if (master.done && !master_ok && master.restarts >= a.max_restarts && !stopping) {

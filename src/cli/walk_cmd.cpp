@@ -5,12 +5,7 @@
 // subcommand sim) and stops it at the end. Without --params it walks configs/walk/default.json,
 // found by walk_engine::find_config_dir() (GAITSWARM_CONFIG_DIR, ./configs, the executable's
 // directory and its parents, <prefix>/share/gaitswarm/configs).
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -20,17 +15,16 @@
 #include <numbers>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/own_simulator.hpp"
 #include "gaitswarm/simspark/connection.hpp"
 #include "gaitswarm/walk_engine/navigation.hpp"
 #include "gaitswarm/walk_engine/parameter_files.hpp"
 #include "gaitswarm/walk_engine/perception_adapter.hpp"
 #include "gaitswarm/walk_engine/walk_engine.hpp"
 
-extern char** environ;
 
 namespace gaitswarm::cli {
 namespace {
@@ -45,62 +39,7 @@ struct WalkOptions {
   int port = 3100, monitor_port = 3200, type = -1;
   double start_x = -8.0, start_y = 0.0, start_yaw_deg = 0.0;
   std::string json;
-};
-
-/// A `gaitswarm sim --training` child on free ports; stopped (SIGTERM, then SIGKILL) on destruction.
-class OwnSimulator {
- public:
-  OwnSimulator() {
-    port_file_ = std::filesystem::temp_directory_path() / ("gaitswarm-walk-" + std::to_string(::getpid()) + ".json");
-    std::filesystem::remove(port_file_);
-    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-    std::vector<std::string> args{self, "sim", "--agent-port", "0", "--server-port", "0", "--port-file",
-                                  port_file_.string(), "--training"};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (posix_spawn(&pid_, self.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
-      throw std::runtime_error("cannot start gaitswarm sim");
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(15);
-    while (std::chrono::steady_clock::now() < deadline) {
-      int status = 0;
-      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        throw std::runtime_error("gaitswarm sim exited at start");
-      }
-      if (std::filesystem::exists(port_file_)) {
-        const auto j = nlohmann::json::parse(std::ifstream(port_file_));
-        agent_port_ = j.at("agent_port").get<int>();
-        monitor_port_ = j.at("monitor_port").get<int>();
-        return;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling a file, not synchronising
-    }
-    throw std::runtime_error("gaitswarm sim did not write its port file within 15 s");
-  }
-  ~OwnSimulator() {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGTERM);
-      int status = 0;
-      for (int i = 0; i < 100 && ::waitpid(pid_, &status, WNOHANG) == 0; ++i)
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      if (::waitpid(pid_, &status, WNOHANG) == 0) {
-        ::kill(pid_, SIGKILL);
-        ::waitpid(pid_, &status, 0);
-      }
-    }
-    std::error_code ec;
-    std::filesystem::remove(port_file_, ec);
-  }
-  OwnSimulator(const OwnSimulator&) = delete;
-  OwnSimulator& operator=(const OwnSimulator&) = delete;
-  int agent_port() const { return agent_port_; }
-  int monitor_port() const { return monitor_port_; }
-
- private:
-  pid_t pid_ = -1;
-  std::filesystem::path port_file_;
-  int agent_port_ = 0, monitor_port_ = 0;
+  std::string physics = "fast";
 };
 
 struct WalkResult {
@@ -129,7 +68,7 @@ int run_walk(const WalkOptions& o) {
   co.port = static_cast<std::uint16_t>(o.port);
   to.port = static_cast<std::uint16_t>(o.monitor_port);
   if (o.host.empty()) {
-    own = std::make_unique<OwnSimulator>();
+    own = std::make_unique<OwnSimulator>(o.physics);
     co.port = static_cast<std::uint16_t>(own->agent_port());
     to.port = static_cast<std::uint16_t>(own->monitor_port());
   } else {
@@ -231,6 +170,9 @@ void add_walk(CLI::App& app, int& exit_code) {
   sub->add_option("--start-y", o->start_y, "beam y, m")->capture_default_str();
   sub->add_option("--start-yaw", o->start_yaw_deg, "beam heading, deg (0 = toward the opponent goal)")->capture_default_str();
   sub->add_option("--json", o->json, "write {distance_m, time_s, speed_mps, fell} here");
+  sub->add_option("--physics", o->physics, "physics of the own simulator (without --host): fast or exact")
+      ->check(CLI::IsMember({"exact", "fast"}))
+      ->capture_default_str();
   sub->callback([o, &exit_code] { exit_code = run_walk(*o); });
 }
 

@@ -70,7 +70,11 @@ NaoEvaluation NaoFitnessBackend::evaluate(const walk_engine::WalkParameters& par
   NaoEvaluation e;
   for (int i = 0; i < cfg.episode.trials; ++i) {
     EpisodeOutcome o = runner_.run(params, goal, cfg.episode.start, seeds.split());
-    if (!o.ok()) throw EvaluationError(o.error->kind, o.error->message);
+    if (!o.ok()) {
+      // A lost or stuck simulator: connect afresh on the next evaluation (it may be restarting).
+      if (o.error->kind == EpisodeErrorKind::Connection || o.error->kind == EpisodeErrorKind::Timeout) runner_.disconnect();
+      throw EvaluationError(o.error->kind, o.error->message);
+    }
     e.trials.push_back(std::move(*o.result));
   }
   e.metrics = summarise(e.trials);

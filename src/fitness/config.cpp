@@ -69,6 +69,8 @@ void read_steering(ConfigReader r, SteeringParams& s) {
   r.read("side_gain", s.side_gain, 0.0, 20.0);
   r.read("max_side_speed", s.max_side_speed, 0.0, 2.0);
   read_deg(r, "slow_angle_deg", s.slow_angle, 1.0, 180.0);
+  r.read("slow_radius", s.slow_radius, 0.0, 5.0);
+  r.read("arrive_radius", s.arrive_radius, 0.01, 5.0);
   r.finish();
 }
 
@@ -162,7 +164,8 @@ nlohmann::json to_json(const FitnessConfig& c) {
       {"steering",
        {{"forward_speed", c.steering.forward_speed}, {"turn_gain", c.steering.turn_gain},
         {"max_turn_rate", c.steering.max_turn_rate}, {"side_gain", c.steering.side_gain},
-        {"max_side_speed", c.steering.max_side_speed}, {"slow_angle_deg", deg(c.steering.slow_angle)}}},
+        {"max_side_speed", c.steering.max_side_speed}, {"slow_angle_deg", deg(c.steering.slow_angle)},
+        {"slow_radius", c.steering.slow_radius}, {"arrive_radius", c.steering.arrive_radius}}},
       {"episode",
        {{"start", {{"x", e.start.x()}, {"y", e.start.y()}, {"heading_deg", deg(e.start.z())}}},
         {"jitter_xy", e.jitter_xy},

@@ -12,6 +12,8 @@
 #include "gaitswarm/fitness/steering.hpp"
 #include "gaitswarm/fitness/support_polygon.hpp"
 #include "gaitswarm/nao/kinematics.hpp"
+#include "gaitswarm/walk_engine/navigation.hpp"
+#include "gaitswarm/walk_engine/perception_adapter.hpp"
 #include "gaitswarm/walk_engine/walk_engine.hpp"
 
 namespace gaitswarm::fitness {
@@ -39,9 +41,13 @@ struct EpisodeRunner::State {
   int robot_type;
   walk_engine::WalkEngine engine;
   simspark::Perception frame;
+  walk_engine::SensorData sensors;      // of the current frame (joints kept from the last when absent)
+  bool have_sensors = false;
+  walk_engine::HeadingEstimator heading;  // gyro yaw, pulled to myorien - neck yaw when seen
   TiltEstimator tilt;
   std::optional<GroundPose> pose;  // last seen head position / torso heading, team frame
   std::optional<double> head_z;    // of the current frame only
+  double raw_yaw = 0;              // last seen myorien - neck yaw, unfiltered
   double wake = 0;                 // extra head-yaw velocity of the next reply (wake pulse)
   int non_finite = 0;              // non-finite engine velocities replaced by 0
   std::optional<EpisodeError> error;
@@ -64,19 +70,26 @@ struct EpisodeRunner::State {
       return false;
     }
     trainer.drain();
+    sensors = walk_engine::to_sensor_data(frame, have_sensors ? &sensors : nullptr);
+    have_sensors = true;
     tilt.update(frame.gyro.value_or(Eigen::Vector3d::Zero()), frame.acc.value_or(Eigen::Vector3d::Zero()), kCycle);
     double z = 0;
     head_z.reset();
+    std::optional<double> seen_yaw;
     if (auto hp = detail::head_pose(frame, &z)) {
       pose = hp;
       head_z = z;
+      seen_yaw = hp->yaw;
+      raw_yaw = hp->yaw;
     }
+    const double yaw = heading.update(sensors.time, sensors.gyro.z(), seen_yaw);
+    if (pose) pose->yaw = yaw;
     return true;
   }
 
   // One engine cycle on the current frame; sends its velocities. Returns the output.
   std::optional<walk_engine::WalkOutput> act(const walk_engine::WalkRequest& request) {
-    walk_engine::WalkOutput out = engine.update(detail::sensors_from(frame), request);
+    walk_engine::WalkOutput out = engine.update(sensors, request);
     std::vector<simspark::AgentCommand> cmds;
     const nao::RobotType& type = nao::robot_type(robot_type);
     cmds.reserve(nao::kJointCount);
@@ -192,6 +205,8 @@ EpisodeOutcome EpisodeRunner::run(const walk_engine::WalkParameters& params, con
       if (moved) {
         st->wake = ep.wake_velocity;
         st->tilt.reset();
+        st->heading.reset(st->raw_yaw);  // the move is a jump, not a turn
+        st->pose->yaw = st->raw_yaw;
       }
       if (!st->act(stand)) return failure(st->error->kind, st->error->message);
     }
@@ -244,7 +259,6 @@ EpisodeOutcome EpisodeRunner::run(const walk_engine::WalkParameters& params, con
   tp.time_limit = goal.time_limit;
   std::optional<TargetTask> task;
   if (!targets.empty()) task.emplace(targets, tp);
-  const Eigen::Vector2d far_ahead = p0 + (goal.kind == EpisodeGoal::Kind::Straight ? goal.distance + 5.0 : 1000.0) * dir;
 
   ZmpAccumulator zmp(cfg.zmp);
   ShakeAccumulator shake(cfg.shake);
@@ -268,7 +282,7 @@ EpisodeOutcome EpisodeRunner::run(const walk_engine::WalkParameters& params, con
       if (!s.act(stand)) return failure(s.error->kind, s.error->message);
       break;
     }
-    const auto request = steer(cfg.steering, *s.pose, task ? task->current_target() : far_ahead);
+    const auto request = task ? steer(cfg.steering, *s.pose, task->current_target()) : steer_line(cfg.steering, *s.pose, r.start);
     const auto out = s.act(request);
     if (!out) return failure(s.error->kind, s.error->message);
     if (out->event) {

@@ -18,30 +18,9 @@ Eigen::Vector3d zero_pose_com(int type) {
   return com.at(static_cast<std::size_t>(type));
 }
 
-void copy_foot(const std::optional<simspark::ForceResistance>& in, walk_engine::FootSensor& out) {
-  out.present = in.has_value();
-  if (in) {
-    out.centre = in->center;
-    out.force = in->force;
-  }
-}
-
 // Torso-frame vector (x right, y forward) levelled -> ground (x forward, y left).
 Eigen::Vector2d to_ground(const Eigen::Vector3d& v) { return {v.y(), -v.x()}; }
 }  // namespace
-
-walk_engine::SensorData sensors_from(const simspark::Perception& p) {
-  walk_engine::SensorData s;
-  s.time = p.time.value_or(0.0);
-  for (std::size_t i = 0; i < s.joints.size(); ++i) s.joints[i] = p.joint_angle[i];
-  s.gyro = p.gyro.value_or(Eigen::Vector3d::Zero());
-  s.acc = p.acc.value_or(Eigen::Vector3d(0, 0, 9.81));
-  copy_foot(p.foot(simspark::FootSensor::LeftFoot), s.left_foot);
-  copy_foot(p.foot(simspark::FootSensor::RightFoot), s.right_foot);
-  copy_foot(p.foot(simspark::FootSensor::LeftToe), s.left_toe);
-  copy_foot(p.foot(simspark::FootSensor::RightToe), s.right_toe);
-  return s;
-}
 
 Eigen::Vector2d measured_shake_offset(const simspark::Perception& p, int robot_type, const Eigen::Vector3d& up) {
   const Eigen::Matrix3d level = Eigen::Quaterniond::FromTwoVectors(up.normalized(), Eigen::Vector3d::UnitZ()).toRotationMatrix();

@@ -1,6 +1,5 @@
 #pragma once
-// Internals of the episode runner shared with the tests: perception -> walk-engine sensors,
-// measured x_f from kinematics, head pose from the ground-truth sense.
+// Internals of the episode runner shared with the tests: measured x_f from kinematics, head pose from the ground-truth sense.
 #include <Eigen/Core>
 #include <optional>
 
@@ -9,9 +8,6 @@
 #include "gaitswarm/walk_engine/walk_engine.hpp"
 
 namespace gaitswarm::fitness::detail {
-
-/// The walk engine's sensor struct from a decoded frame (torso pose left empty).
-walk_engine::SensorData sensors_from(const simspark::Perception& p);
 
 /// Eq. (25) measured: COM (zero-pose COM offset of the type, fixed in the torso frame) minus the
 /// midpoint of the soles (leg forward kinematics), levelled with the estimated world up `up`

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iomanip>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -26,6 +27,13 @@ std::size_t write_history_csv(const std::filesystem::path& run_dir, const std::v
   out << std::setprecision(17) << "time,group,agent,particle,iteration,fitness,cost";
   const std::size_t dim = rows.empty() ? names.size() : rows.front().at("position").size();
   for (std::size_t d = 0; d < dim; ++d) out << ',' << (d < names.size() ? names[d] : std::string("x").append(std::to_string(d)));
+  // The backend's metrics (distance_m, fell, ... for gaits), the union over all rows, sorted.
+  std::set<std::string> metrics;
+  for (const auto& r : rows)
+    if (auto it = r.find("metrics"); it != r.end() && it->is_object())
+      for (const auto& [k, v] : it->items()) metrics.insert(k);
+  metrics.erase("fitness");  // a column already
+  for (const auto& m : metrics) out << ',' << m;
   out << '\n';
   for (const auto& r : rows) {
     const double cost = r.at("cost").get<double>();
@@ -33,6 +41,11 @@ std::size_t write_history_csv(const std::filesystem::path& run_dir, const std::v
         << ',' << r.at("particle").get<int>() << ',' << r.at("iteration").get<std::uint64_t>() << ','
         << (maximise ? -cost : cost) << ',' << cost;
     for (double x : r.at("position")) out << ',' << x;
+    const auto it = r.find("metrics");
+    for (const auto& m : metrics) {
+      out << ',';
+      if (it != r.end() && it->is_object() && it->contains(m) && it->at(m).is_number()) out << it->at(m).get<double>();
+    }
     out << '\n';
   }
   agent_client::atomic_write_file(run_dir / "history.csv", out.str());

@@ -274,6 +274,13 @@ void Master::write_results() {
                {"seeds", seeds},
                {"date", utc_stamp("%Y-%m-%dT%H:%M:%SZ")},
                {"config", opt_.config.raw}};
+  if (opt_.describe && valid) {
+    try {
+      if (json d = opt_.describe(best_.position); !d.is_null()) best["describe"] = std::move(d);
+    } catch (const std::exception& e) {
+      log()->warn("best.json: cannot describe the best position: {}", e.what());
+    }
+  }
   agent_client::atomic_write_file(opt_.out_dir / "best.json", best.dump(2) + "\n");
   json progress = {{"run_id", run_id_},
                    {"evaluations", evaluations()},

@@ -36,6 +36,9 @@ RunConfig read_run_config(ConfigReader& r) {
   o.read("rotated", c.objective.rotated);
   o.read("rotation_seed", c.objective.rotation_seed);
   o.read("parameter_space", c.objective.parameter_space);
+  o.read("base", c.objective.base);
+  o.read("fitness", c.objective.fitness);
+  o.read("init_spread", c.objective.init_spread, 0.0, 1.0);
   if (c.objective.function == "rosenbrock" && c.objective.dimension < 2) {
     o.fail("dimension", "must be >= 2 for rosenbrock");
   }

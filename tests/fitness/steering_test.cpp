@@ -28,11 +28,31 @@ TEST(Steering, TargetAheadLeftBehind) {
   const auto left = steer(p, {0, 0, 0}, {1, 1});  // 45 deg left
   EXPECT_NEAR(left.turn, std::min(p.max_turn_rate, p.turn_gain * kPi / 4), 1e-12);
   EXPECT_NEAR(left.forward, p.forward_speed * std::cos(kPi / 4), 1e-12);
-  EXPECT_GT(left.side, 0.0);
-  EXPECT_LE(left.side, p.max_side_speed);
+  EXPECT_DOUBLE_EQ(left.side, 0.0);  // far from the target: turn, no side steps
+  const auto near_left = steer(p, {0, 0, 0}, {0.2, 0.1});  // inside slow_radius: side steps
+  EXPECT_GT(near_left.side, 0.0);
+  EXPECT_LE(near_left.side, p.max_side_speed);
+  EXPECT_LT(near_left.forward, p.forward_speed * std::cos(std::atan2(0.1, 0.2)));  // ramped down
+  const auto there = steer(p, {1, 1, 0}, {1.01, 1.0});  // within arrive_radius: stand
+  EXPECT_DOUBLE_EQ(there.forward, 0.0);
+  EXPECT_DOUBLE_EQ(there.turn, 0.0);
   const auto behind = steer(p, {0, 0, kPi / 2}, {0, -3});  // robot faces +y, target at -y
   EXPECT_DOUBLE_EQ(behind.forward, 0.0);
   EXPECT_NEAR(std::abs(behind.turn), p.max_turn_rate, 1e-12);
+}
+
+TEST(Steering, LineFollowingSteersBackOntoTheLine) {
+  SteeringParams p;
+  const GroundPose line{0, 0, 0};
+  const auto on = steer_line(p, {2, 0, 0}, line);
+  EXPECT_NEAR(on.forward, p.forward_speed, 1e-12);
+  EXPECT_NEAR(on.turn, 0.0, 1e-12);
+  const auto left_of = steer_line(p, {2, 0.3, 0}, line);  // left of the line: turn right
+  EXPECT_LT(left_of.turn, 0.0);
+  EXPECT_DOUBLE_EQ(left_of.side, 0.0);
+  const auto backwards = steer_line(p, {2, 0, kPi}, line);  // facing back: turn on the spot
+  EXPECT_DOUBLE_EQ(backwards.forward, 0.0);
+  EXPECT_NEAR(std::abs(backwards.turn), p.max_turn_rate, 1e-12);
 }
 
 TEST(EpisodeDetail, RecordedFrameGivesHeadPoseAndSensors) {
@@ -45,9 +65,6 @@ TEST(EpisodeDetail, RecordedFrameGivesHeadPoseAndSensors) {
     EXPECT_NEAR(pose->yaw, 0.0, 0.01);  // myorien minus neck yaw = the torso's beamed heading 0
     EXPECT_NEAR(pose->x, -3.0, 0.02);
     EXPECT_NEAR(z, 0.54, 0.02);
-    const auto s = detail::sensors_from(f);
-    EXPECT_DOUBLE_EQ(s.joints[static_cast<std::size_t>(nao::index(nao::Joint::HeadYaw))], f.angle(nao::Joint::HeadYaw));
-    EXPECT_TRUE(s.left_foot.present);
     return;
   }
   FAIL() << "no vision frame with the head turned";

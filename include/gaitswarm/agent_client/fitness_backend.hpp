@@ -1,14 +1,15 @@
 #pragma once
 /// The fitness backend seam: how an agent turns a parameter vector into a cost.
 ///
-/// Backends now: the benchmark functions of gaitswarm::pso (objective.function = "sphere",
-/// "rastrigin", ...). The NAO episode backend (walk engine + fitness episode against a simulator,
-/// objective.function = "gait") implements the same interface; plugging it in is one class and
-/// one branch in make_backend() (src/agent_client/fitness_backend.cpp).
+/// Backends: the benchmark functions of gaitswarm::pso (objective.function = "sphere",
+/// "rastrigin", ...) and the NAO episode backend (walk engine + fitness episode against a
+/// simulator, objective.function = "gait"; src/agent_client/nao_backend.cpp).
 
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -36,6 +37,12 @@ class FitnessBackend {
   /// run can be replayed. Throws std::invalid_argument on a wrong size; a backend that cannot
   /// reach its simulator throws std::runtime_error (the agent reports and retries).
   virtual Evaluation evaluate(std::span<const double> x, std::uint64_t seed) = 0;
+  /// What best.json records besides the values (units, robot type...); null if nothing.
+  virtual nlohmann::json describe(std::span<const double>) const { return nullptr; }
+  /// A known good point (the hand-tuned or previous stage's parameters) that particle 0 of
+  /// group 0 starts from, so the run's first evaluation is the reference it must improve on;
+  /// empty: every particle starts at random in init_box().
+  virtual std::optional<pso::Point> start_point() const { return std::nullopt; }
 };
 
 /// Agent-side options that only matter for simulator backends.

@@ -11,6 +11,15 @@
 ///     "retry_s": 30           // how long a daemon keeps reconnecting to its upstream [1, 86400] s
 ///   }
 ///
+/// Gait runs also read an optional "simulator" section (used by `gaitswarm train`, which starts
+/// one simulator per agent: in sync mode a server steps only when every connected agent has
+/// replied, so agents sharing one would wait for each other between evaluations):
+///
+///   "simulator": {
+///     "physics": "fast",      // gaitswarm sim --physics: fast | exact
+///     "rcssserver3d": ""      // path of an rcssserver3d binary to start instead of gaitswarm sim
+///   }
+///
 /// The fitness backend is chosen by "objective.function": a benchmark name -> function backend,
 /// "gait" -> the NAO episode backend (fitness_backend.hpp).
 
@@ -31,10 +40,16 @@ struct DistributedOptions {
   double retry_s = 30.0;              ///< reconnect window towards the upstream daemon
 };
 
+struct SimulatorOptions {
+  std::string physics = "fast";  ///< of the embedded simulator: "fast" or "exact"
+  std::string rcssserver3d;      ///< non-empty: start this binary (--agent-port, --server-port) instead
+};
+
 struct TrainConfig {
   nlohmann::json raw;  ///< the whole config object as read (sent verbatim in `params`)
   optim::RunConfig run;
   DistributedOptions distributed;
+  SimulatorOptions simulator;
 
   int groups() const { return run.topology.groups; }
   int agents_per_group() const { return run.topology.agents_per_group; }

@@ -25,7 +25,9 @@ struct SteeringParams {
   double max_turn_rate = 1.5;   ///< rad/s: cap of the turn request (planner clamps to s_theta per step)
   double side_gain = 0.5;       ///< 1/s: sideways request per m of lateral error (small errors only)
   double max_side_speed = 0.2;  ///< m/s: cap of the side request (planner: 0.04 m per step)
-  double slow_angle = 1.0472;   ///< rad (60 deg): no forward request while the bearing error exceeds this
+  double slow_angle = 0.3491;   ///< rad (20 deg): turn on the spot (no forward request) while the bearing error exceeds this
+  double slow_radius = 0.4;     ///< m: closer to a target, the forward request ramps down and side steps remove the lateral error
+  double arrive_radius = 0.08;  ///< m: the follower stops requesting steps this close to a target
 };
 
 /// Reset and trial settings shared by F1 and F2.

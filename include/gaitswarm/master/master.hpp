@@ -33,6 +33,9 @@ struct MasterOptions {
   std::filesystem::path port_file;   ///< if set, the bound port is written here
   net::SessionOptions session;
   std::vector<std::string> parameter_names;  ///< for best.json; default x0..x(D-1)
+  /// Extra best.json content for a position (the backend's describe(): units, robot type...);
+  /// written under "describe" when set and not null.
+  std::function<nlohmann::json(const std::vector<double>&)> describe;
 };
 
 class Master {

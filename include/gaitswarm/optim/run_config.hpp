@@ -14,7 +14,10 @@
 ///   }
 ///
 /// "gait" objectives also take "parameter_space" (a walk parameter table in configs/walk/; its
-/// bounds become the search box) and are maximised (fitness negated at the seam).
+/// bounds become the search box), "base" (the walk config particles overlay), "fitness" (the
+/// F1/F2 episode config) and "init_spread"; they are maximised (fitness negated at the seam).
+/// Relative paths are looked up in the working directory, then in the configs directory
+/// (walk_engine::find_config_dir()) with a leading "configs/" removed.
 
 #include <cstdint>
 #include <filesystem>
@@ -39,6 +42,11 @@ struct ObjectiveConfig {
   bool rotated = false;
   std::uint64_t rotation_seed = 0;
   std::string parameter_space;      ///< gait only: path of the walk parameter table
+  std::string base = "configs/walk/default.json";     ///< gait only: walk config the particles overlay
+  std::string fitness = "configs/fitness/f1.json";    ///< gait only: fitness/episode config (F1 or F2)
+  /// gait only: particles start in base +- init_spread x (upper - lower), clipped to the bounds
+  /// (layered learning starts from the hand-tuned or the previous stage's parameters); 1 = whole box.
+  double init_spread = 0.15;
   bool is_gait() const { return function == "gait"; }
 };
 

@@ -1,0 +1,117 @@
+#include "agent_client/nao_backend.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "gaitswarm/common/error.hpp"
+#include "gaitswarm/fitness/backend.hpp"
+#include "gaitswarm/fitness/config.hpp"
+#include "gaitswarm/walk_engine/parameter_files.hpp"
+#include "gaitswarm/walk_engine/parameters.hpp"
+
+namespace gaitswarm::agent_client {
+
+namespace fs = std::filesystem;
+
+fs::path resolve_config_path(const std::string& path) {
+  const fs::path p(path);
+  if (fs::exists(p)) return p;
+  if (p.is_absolute()) throw ConfigError(path + ": no such file");
+  fs::path rel = p;
+  if (auto it = p.begin(); it != p.end() && *it == "configs") {
+    rel.clear();
+    for (++it; it != p.end(); ++it) rel /= *it;
+  }
+  fs::path dir;
+  try {
+    dir = walk_engine::find_config_dir();
+  } catch (const ConfigError& e) {
+    throw ConfigError(path + ": not found in the working directory, and " + e.what());
+  }
+  if (fs::exists(dir / rel)) return dir / rel;
+  throw ConfigError(path + ": not found in the working directory nor in " + dir.string());
+}
+
+namespace {
+
+class NaoEpisodeBackend final : public FitnessBackend {
+ public:
+  NaoEpisodeBackend(const TrainConfig& config, const SimulatorEndpoint& sim)
+      : table_(walk_engine::load_parameter_table(resolve_config_path(config.run.objective.parameter_space))),
+        base_(walk_engine::load_walk_parameter_file(resolve_config_path(config.run.objective.base),
+                                                    walk_engine::WalkParameters{}, table_)),
+        backend_(runner_options(config, sim, base_), base_, table_),
+        base_file_(config.run.objective.base) {
+    const auto& names = walk_engine::optimised_names();
+    const std::vector<double> start = walk_engine::to_vector(base_);
+    const double spread = config.run.objective.init_spread;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const auto spec = std::find_if(table_.begin(), table_.end(), [&](const auto& s) { return s.name == names[i]; });
+      box_.lower.push_back(spec->lower);
+      box_.upper.push_back(spec->upper);
+      const double half = spread * (spec->upper - spec->lower);
+      init_.lower.push_back(std::max(spec->lower, start[i] - half));
+      init_.upper.push_back(std::min(spec->upper, start[i] + half));
+      units_[names[i]] = spec->unit;
+    }
+  }
+
+  const pso::SearchBox& box() const override { return box_; }
+  const pso::SearchBox& init_box() const override { return init_; }
+  std::vector<std::string> parameter_names() const override { return walk_engine::optimised_names(); }
+
+  Evaluation evaluate(std::span<const double> x, std::uint64_t seed) override {
+    // fitness::EvaluationError (reset failed twice, simulator lost) propagates: the agent
+    // reports it and evaluates again; it is never turned into a fitness.
+    fitness::NaoEvaluation r = backend_.evaluate(x, seed);
+    Evaluation e;
+    e.cost = -r.fitness;
+    e.metrics = std::move(r.metrics);
+    return e;
+  }
+
+  std::optional<pso::Point> start_point() const override {
+    const std::vector<double> v = walk_engine::to_vector(base_);
+    return pso::Point(v.begin(), v.end());
+  }
+
+  nlohmann::json describe(std::span<const double> x) const override {
+    if (x.size() != box_.dimension()) return nullptr;
+    nlohmann::json units = units_;
+    return {{"units", units}, {"robot_type", base_.robot_type}, {"base", base_file_}};
+  }
+
+ private:
+  static fitness::RunnerOptions runner_options(const TrainConfig& config, const SimulatorEndpoint& sim,
+                                               const walk_engine::WalkParameters& base) {
+    fitness::RunnerOptions ro;
+    ro.fitness = fitness::load_fitness_config(resolve_config_path(config.run.objective.fitness));
+    ro.agent.host = ro.trainer.host = sim.host;
+    ro.agent.port = static_cast<std::uint16_t>(sim.port);
+    ro.trainer.port = static_cast<std::uint16_t>(sim.monitor_port);
+    ro.agent.robot_type = base.robot_type;
+    ro.agent.team_name = "gaitswarm";
+    ro.agent.sync_mode = true;
+    ro.agent.read_timeout = std::chrono::milliseconds(static_cast<long>(ro.fitness.episode.frame_timeout * 1000));
+    return ro;
+  }
+
+  std::vector<walk_engine::ParameterSpec> table_;
+  walk_engine::WalkParameters base_;
+  fitness::NaoFitnessBackend backend_;
+  pso::SearchBox box_, init_;
+  std::string base_file_;
+  std::map<std::string, std::string> units_;
+};
+
+}  // namespace
+
+std::unique_ptr<FitnessBackend> make_nao_backend(const TrainConfig& config, const SimulatorEndpoint& sim) {
+  try {
+    return std::make_unique<NaoEpisodeBackend>(config, sim);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("gait objective: ") + e.what());
+  }
+}
+
+}  // namespace gaitswarm::agent_client

@@ -1,0 +1,33 @@
+#pragma once
+// A `gaitswarm sim --training` child process on free ports, for the client commands (walk, eval)
+// run without --host. Stopped (SIGTERM, then SIGKILL) on destruction; its log goes to a file in
+// a private temporary directory, removed with it.
+#include <sys/types.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+
+namespace gaitswarm::cli {
+
+class OwnSimulator {
+ public:
+  /// Starts `<this executable> sim --agent-port 0 --server-port 0 --training --physics <physics>`
+  /// and waits until it has written its port file. Throws std::runtime_error if it exits or does
+  /// not bind within `timeout`.
+  explicit OwnSimulator(const std::string& physics = "fast", std::chrono::seconds timeout = std::chrono::seconds(20));
+  ~OwnSimulator();
+  OwnSimulator(const OwnSimulator&) = delete;
+  OwnSimulator& operator=(const OwnSimulator&) = delete;
+
+  int agent_port() const { return agent_port_; }
+  int monitor_port() const { return monitor_port_; }
+
+ private:
+  void stop();
+  pid_t pid_ = -1;
+  std::filesystem::path dir_;
+  int agent_port_ = 0, monitor_port_ = 0;
+};
+
+}  // namespace gaitswarm::cli

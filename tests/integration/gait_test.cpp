@@ -1,0 +1,123 @@
+// The NAO path end to end with real processes: `gaitswarm eval` on its own `gaitswarm sim`,
+// `gaitswarm train` of a gait config (one simulator per agent, the NAO episode backend), and
+// `gaitswarm walk` / `eval` reading the best.json that training wrote.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+class GaitRun : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::random_device rd;
+    dir_ = fs::temp_directory_path() / ("gaitswarm_gait_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  /// Runs `gaitswarm <args>` from the source tree (configs/ found there); returns the exit code.
+  int run(const std::string& args, const std::string& log_name) {
+    const std::string cmd = "cd '" GAITSWARM_SOURCE_DIR "' && env -u GAITSWARM_TOKEN '" GAITSWARM_BINARY "' " + args +
+                            " > '" + (dir_ / log_name).string() + "' 2>&1";
+    const int rc = std::system(cmd.c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  }
+  json read(const fs::path& p) {
+    std::ifstream in(p);
+    EXPECT_TRUE(in.good()) << p;
+    return json::parse(in, nullptr, false);
+  }
+  std::string log(const std::string& name) {
+    std::ifstream in(dir_ / name);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  fs::path dir_;
+};
+
+TEST_F(GaitRun, EvalStraightProtocolOfTheDefaultWalk) {
+  const fs::path out = dir_ / "straight.json";
+  ASSERT_EQ(run("eval --protocol straight --trials 3 --distance 5 --json '" + out.string() + "' --csv '" +
+                    (dir_ / "trials.csv").string() + "'",
+                "eval.log"),
+            0)
+      << log("eval.log");
+  const json j = read(out);
+  ASSERT_FALSE(j.is_discarded()) << log("eval.log");
+  EXPECT_EQ(j.at("protocol"), "straight");
+  EXPECT_EQ(j.at("trials").get<int>(), 3);
+  EXPECT_EQ(j.at("falls").get<int>(), 0) << j.dump(2);
+  // the default walk's speed (docs/walk_engine.md): well above a shuffle, below a sprint
+  EXPECT_GT(j.at("mean_speed_mps").get<double>(), 0.25) << j.dump(2);
+  EXPECT_LT(j.at("mean_speed_mps").get<double>(), 0.8) << j.dump(2);
+  EXPECT_NEAR(j.at("mean_time_s").get<double>() * j.at("mean_speed_mps").get<double>(), 5.0, 0.3) << j.dump(2);
+  // one CSV line per trial after the header
+  std::ifstream csv(dir_ / "trials.csv");
+  int lines = 0;
+  for (std::string l; std::getline(csv, l);) ++lines;
+  EXPECT_EQ(lines, 4);
+}
+
+TEST_F(GaitRun, TrainsAGaitAndTheResultWalks) {
+  json cfg = {{"algorithm", "pclpso"},
+              {"objective",
+               {{"function", "gait"},
+                {"parameter_space", "configs/walk/parameters.json"},
+                {"base", "configs/walk/default.json"},
+                {"fitness", "configs/fitness/f1.json"},
+                {"init_spread", 0.05}}},
+              {"max_evaluations", 8},
+              {"seed", 3},
+              {"swarm", {{"groups", 1}, {"agents_per_group", 2}, {"exchange_period", 1}}},
+              {"distributed", {{"retry_s", 30}}}};
+  std::ofstream(dir_ / "gait.json") << cfg.dump(2);
+  const fs::path runp = dir_ / "run";
+  ASSERT_EQ(run("train '" + (dir_ / "gait.json").string() + "' --out '" + runp.string() + "'", "train.log"), 0)
+      << log("train.log");
+  const json best = read(runp / "best.json");
+  ASSERT_FALSE(best.is_discarded());
+  EXPECT_EQ(best.at("objective"), "gait");
+  ASSERT_EQ(best.at("parameters").size(), 13u) << best.dump(2);
+  EXPECT_TRUE(best.at("parameters").contains("step_length"));
+  EXPECT_TRUE(best.at("parameters").contains("zmp_offset"));
+  EXPECT_EQ(best.at("describe").at("units").at("step_time"), "s");
+  EXPECT_GE(best.at("evaluations").get<int>(), 8);
+  const double fitness = best.at("fitness").get<double>();
+  EXPECT_TRUE(std::isfinite(fitness));
+  EXPECT_GT(fitness, 0.5) << "a walk near the defaults covers metres in the 10 s episode";
+  // the history has one row per evaluation with the walk's metrics
+  std::ifstream hist(runp / "history.csv");
+  std::string header;
+  std::getline(hist, header);
+  EXPECT_NE(header.find("step_length"), std::string::npos) << header;
+  int rows = 0;
+  for (std::string l; std::getline(hist, l);) ++rows;
+  EXPECT_GE(rows, 8);
+
+  // The parameter file is what walk and eval read.
+  const fs::path walked = dir_ / "walk.json";
+  EXPECT_EQ(run("walk --params '" + (runp / "best.json").string() + "' --distance 2 --json '" + walked.string() + "'",
+                "walk.log"),
+            0)
+      << log("walk.log");
+  const json w = read(walked);
+  ASSERT_FALSE(w.is_discarded()) << log("walk.log");
+  EXPECT_FALSE(w.at("fell").get<bool>());
+  EXPECT_GE(w.at("distance_m").get<double>(), 2.0);
+}
+
+}  // namespace
