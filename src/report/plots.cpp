@@ -77,6 +77,7 @@ std::string plot_command(const std::vector<Curve>& curves) {
 
 constexpr const char* kPreamble =
     "set datafile missing '?'\n"
+    "set autoscale xfix\n"
     "set grid lc rgb '#dddddd'\n"
     "set key top right opaque box\n"
     "set style line 1 lc rgb '#1f77b4' lw 2\n";
@@ -229,7 +230,7 @@ PlotSet make_plots(const RunData& run, const fs::path& dir, const std::string& g
       char file[32];
       std::snprintf(file, sizeof file, "param_%03zu.png", d);
       const std::string c = std::to_string(d + 5);  // evals.dat: index, fitness, group, best, parameters
-      gp << "set output '" << file << "'\nset ylabel " << gnuplot_quote(run.param_names[d]) << "\n"
+      gp << "set output '" << file << "'\nunset ylabel\n"
          << "set title " << gnuplot_quote(run.param_names[d]) << "\n"
          << plot_command({{"evals.dat", "1", c, "with dots lc rgb '#b0b0b0'", ""},
                           {"best.dat", "1", std::to_string(d + 3), "with steps ls 1", ""}})

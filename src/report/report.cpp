@@ -91,8 +91,17 @@ class Page {
 
 std::string params_text(const std::vector<std::string>& names, const std::vector<double>& x) {
   std::string s;
-  for (std::size_t d = 0; d < x.size(); ++d)
-    s += (d ? ", " : "") + (d < names.size() ? names[d] : "x" + std::to_string(d)) + "=" + format_number(x[d]);
+  for (std::size_t d = 0; d < x.size(); ++d) {
+    if (d) s += ", ";
+    if (d < names.size()) {
+      s += names[d];
+    } else {
+      s += 'x';
+      s += std::to_string(d);
+    }
+    s += '=';
+    s += format_number(x[d]);
+  }
   return s;
 }
 

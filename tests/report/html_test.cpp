@@ -26,7 +26,7 @@ TEST(Html, KeepsValidUtf8AndReplacesInvalidBytes) {
 }
 
 TEST(Html, ReplacesControlCharacters) {
-  EXPECT_EQ(escape(std::string("a\0b\x1B[31m\x7F", 8)), "a?b?[31m?");
+  EXPECT_EQ(escape(std::string("a\0b\x1B[31m\x7F", 9)), "a?b?[31m?");
   EXPECT_EQ(escape("tab\tnl\n"), "tab\tnl\n");
 }
 
