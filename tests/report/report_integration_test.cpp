@@ -143,7 +143,8 @@ class ReportRun : public ::testing::Test {
     EXPECT_EQ(total, std::to_string(expected_images)) << dom.substr(0, 2000);
     EXPECT_EQ(attr(dom, "data-images-loaded"), total);
     std::size_t imgs = 0;
-    for (std::sregex_iterator it(dom.begin(), dom.end(), std::regex("<img [^>]*data-points=\"([0-9]+)\"")), end; it != end; ++it) {
+    const std::regex img("<img [^>]*data-points=\"([0-9]+)\"");
+    for (std::sregex_iterator it(dom.begin(), dom.end(), img), end; it != end; ++it) {
       ++imgs;
       EXPECT_GT(std::stoul((*it)[1]), 0u) << (*it)[0];
     }
@@ -228,23 +229,34 @@ TEST_F(ReportRun, UnfinishedRunWithTornJournal) {
   expect_all_images_loaded(dom, 2 + 10);
 }
 
-TEST_F(ReportRun, BadInputExitsWithStatusTwo) {
+/// Bad input needs no training run: a missing, an empty and a damaged directory, no argument.
+TEST(Report, BadInputExitsWithStatusTwo) {
+  std::random_device rd;
+  const fs::path d = fs::temp_directory_path() / ("gaitswarm_report_bad_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
+  fs::create_directories(d / "empty");
+  fs::create_directories(d / "broken");
+  const auto report = [&](std::vector<std::string> args, std::string& err) {
+    args.insert(args.begin(), {GAITSWARM_BINARY, "report"});
+    const int st = run(args, d / "out.txt", d / "err.txt", 60s);
+    err = slurp(d / "err.txt");
+    return st;
+  };
   std::string err;
-  EXPECT_EQ(report({(dir() / "no-such-dir").string()}, &err), 2);
+  EXPECT_EQ(report({(d / "no-such-dir").string()}, err), 2);
   EXPECT_NE(err.find("is not a directory"), std::string::npos) << err;
-  fs::create_directories(dir() / "empty");
-  EXPECT_EQ(report({(dir() / "empty").string()}, &err), 2);
+  EXPECT_EQ(report({(d / "empty").string()}, err), 2);
   EXPECT_NE(err.find("not a gaitswarm run directory"), std::string::npos) << err;
-  fs::create_directories(dir() / "broken");
-  std::ofstream(dir() / "broken" / "best.json") << "{\"cost\": ";
-  EXPECT_EQ(report({(dir() / "broken").string()}, &err), 2);
+  std::ofstream(d / "broken" / "best.json") << "{\"cost\": ";
+  EXPECT_EQ(report({(d / "broken").string()}, err), 2);
   EXPECT_NE(err.find("best.json"), std::string::npos) << err;
-  std::ofstream(dir() / "broken" / "best.json") << "{}";
-  std::ofstream(dir() / "broken" / "history.csv") << "not,a,history\n1,2,3\n";
-  EXPECT_EQ(report({(dir() / "broken").string()}, &err), 2);
+  std::ofstream(d / "broken" / "best.json") << "{}";
+  std::ofstream(d / "broken" / "history.csv") << "not,a,history\n1,2,3\n";
+  EXPECT_EQ(report({(d / "broken").string()}, err), 2);
   EXPECT_NE(err.find("history.csv"), std::string::npos) << err;
-  EXPECT_EQ(report({}, &err), 2);
+  EXPECT_EQ(report({}, err), 2);
   EXPECT_NE(err.find("RUN_DIR"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(d / "empty" / "report.html"));
+  fs::remove_all(d);
 }
 
 }  // namespace
