@@ -1,0 +1,96 @@
+// The gait objective at the agent's backend seam: search box from the parameter table, the
+// initialisation box around the base walk, the start point, best.json's description, and the
+// config-path lookup. (Evaluations against a simulator: tests/integration/gait_test.cpp.)
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "agent_client/nao_backend.hpp"
+#include "gaitswarm/agent_client/fitness_backend.hpp"
+#include "gaitswarm/common/error.hpp"
+#include "gaitswarm/walk_engine/parameters.hpp"
+
+namespace gaitswarm::agent_client {
+namespace {
+
+namespace fs = std::filesystem;
+
+TrainConfig gait_config(double spread) {
+  const nlohmann::json j = {{"algorithm", "pclpso"},
+                            {"objective",
+                             {{"function", "gait"},
+                              {"parameter_space", "configs/walk/parameters.json"},
+                              {"base", "configs/walk/default.json"},
+                              {"fitness", "configs/fitness/f1.json"},
+                              {"init_spread", spread}}},
+                            {"max_evaluations", 20},
+                            {"swarm", {{"groups", 1}, {"agents_per_group", 2}}}};
+  return parse_train_config(j, "test");
+}
+
+class NaoBackend : public ::testing::Test {
+ protected:
+  void SetUp() override { ::setenv("GAITSWARM_CONFIG_DIR", GAITSWARM_SOURCE_DIR "/configs", 1); }
+  void TearDown() override { ::unsetenv("GAITSWARM_CONFIG_DIR"); }
+};
+
+TEST_F(NaoBackend, BoxIsTheTableAndTheInitBoxSurroundsTheBase) {
+  const auto table = walk_engine::load_parameter_table(GAITSWARM_SOURCE_DIR "/configs/walk/parameters.json");
+  const auto b = make_backend(gait_config(0.1));
+  ASSERT_EQ(b->box().dimension(), 13u);
+  ASSERT_EQ(b->parameter_names(), walk_engine::optimised_names());
+  const auto start = b->start_point();
+  ASSERT_TRUE(start.has_value());
+  ASSERT_EQ(start->size(), 13u);
+  EXPECT_TRUE(b->box().contains(*start));
+  const std::vector<std::string> names = b->parameter_names();
+  for (std::size_t i = 0; i < 13; ++i) {
+    const std::string& name = names[i];
+    const auto spec = std::find_if(table.begin(), table.end(), [&](const auto& s) { return s.name == name; });
+    ASSERT_NE(spec, table.end());
+    EXPECT_DOUBLE_EQ(b->box().lower[i], spec->lower) << name;
+    EXPECT_DOUBLE_EQ(b->box().upper[i], spec->upper) << name;
+    const double half = 0.1 * (spec->upper - spec->lower);
+    EXPECT_DOUBLE_EQ(b->init_box().lower[i], std::max(spec->lower, (*start)[i] - half)) << name;
+    EXPECT_DOUBLE_EQ(b->init_box().upper[i], std::min(spec->upper, (*start)[i] + half)) << name;
+    EXPECT_LE(b->init_box().lower[i], (*start)[i]);
+    EXPECT_GE(b->init_box().upper[i], (*start)[i]);
+  }
+}
+
+TEST_F(NaoBackend, SpreadOneIsTheWholeBox) {
+  const auto b = make_backend(gait_config(1.0));
+  EXPECT_EQ(b->init_box().lower, b->box().lower);
+  EXPECT_EQ(b->init_box().upper, b->box().upper);
+}
+
+TEST_F(NaoBackend, DescribeGivesUnitsAndRobotType) {
+  const auto b = make_backend(gait_config(0.1));
+  const auto d = b->describe(*b->start_point());
+  EXPECT_EQ(d.at("units").at("step_length"), "m");
+  EXPECT_EQ(d.at("units").at("turn_per_step"), "rad");
+  EXPECT_EQ(d.at("robot_type"), 0);
+  EXPECT_TRUE(b->describe(std::vector<double>(3, 0.0)).is_null());  // wrong size: nothing
+}
+
+TEST_F(NaoBackend, ConfigPathsResolveInTheConfigDirectory) {
+  // from another working directory, "configs/..." is found in GAITSWARM_CONFIG_DIR
+  const fs::path cwd = fs::current_path();
+  fs::current_path(fs::temp_directory_path());
+  EXPECT_TRUE(fs::exists(resolve_config_path("configs/walk/default.json")));
+  EXPECT_TRUE(fs::exists(resolve_config_path("walk/parameters.json")));
+  EXPECT_THROW(resolve_config_path("configs/walk/no-such-file.json"), ConfigError);
+  EXPECT_THROW(resolve_config_path("/no/such/file.json"), ConfigError);
+  fs::current_path(cwd);
+}
+
+TEST_F(NaoBackend, MissingFileIsAConfigError) {
+  auto c = gait_config(0.1);
+  c.run.objective.fitness = "configs/fitness/missing.json";
+  EXPECT_THROW(make_backend(c), ConfigError);
+}
+
+}  // namespace
+}  // namespace gaitswarm::agent_client
