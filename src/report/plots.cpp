@@ -142,7 +142,25 @@ void gait_figures(const Telemetry& tel, const fs::path& dir, std::ostringstream&
   auto path = curves("torso_x", {{"torso_y", "torso"}}, line);
   const auto com = curves("com_x", {{"com_y", "COM measured"}}, thin);
   path.insert(path.end(), com.begin(), com.end());
-  figure("gait_path.png", "Walked path seen from above (torso and COM, equal axes)", {{"x [m]", "y [m]", path, true}});
+  // Equal axes show turns as they are; a nearly straight walk would be a flat strip, so it gets
+  // free axes (and says so).
+  const auto span = [&](std::string_view c) {
+    double lo = 0, hi = 0;
+    bool first = true;
+    if (tel.has(c))
+      for (double v : tel.col(c))
+        if (std::isfinite(v)) {
+          lo = first ? v : std::min(lo, v);
+          hi = first ? v : std::max(hi, v);
+          first = false;
+        }
+    return hi - lo;
+  };
+  const double sx = std::max(span("torso_x"), span("com_x")), sy = std::max(span("torso_y"), span("com_y"));
+  const bool equal = std::min(sx, sy) >= 0.2 * std::max(sx, sy);
+  figure("gait_path.png",
+         std::string("Walked path seen from above (torso and COM, ") + (equal ? "equal axes)" : "y axis stretched)"),
+         {{"x [m]", "y [m]", path, equal}});
 }
 
 }  // namespace
