@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "gaitswarm/common/log.hpp"
 #include "sim/contact.hpp"
 #include "sim/nao_body.hpp"
 #include "sim/world_fast.hpp"
@@ -99,6 +100,8 @@ struct World::Impl {
     std::array<FootState, 4> feet;
     std::optional<PendingPlace> pending;
     detail::FastTree fast;  // Fast mode only
+    Vector3d last_good_pos{0, 0, 0.45};  // torso centre of the last finite state (divergence guard)
+    double last_good_yaw = 0;
   };
 
   WorldParams params;
@@ -113,6 +116,7 @@ struct World::Impl {
   std::map<int, Robot> robots;
   int next_id = 0;
   long steps = 0;
+  long recoveries = 0;  // divergence-guard resets
   // Fast mode: the ball's tree and this step's contacts (no ODE contact joints are made).
   std::unique_ptr<detail::FastTree> ball_tree;
   std::vector<detail::FastContact> fast_contacts;
@@ -180,6 +184,57 @@ struct World::Impl {
       set_rotation(b, rot);
       dBodySetLinearVel(b, 0, 0, 0);
       dBodySetAngularVel(b, 0, 0, 0);
+    }
+  }
+
+  /// Divergence guard: true if a body of `r` has a non-finite or absurd position or velocity
+  /// (an unstable step under extreme joint commands). ODE would abort on such a state in its
+  /// collision pass (the AABB-to-integer assertion), taking the whole server down.
+  static bool diverged(const Robot& r) {
+    constexpr double kMaxCoord = 1e3, kMaxSpeed = 1e3, kMaxSpin = 1e4;  // m, m/s, rad/s
+    for (dBodyID b : r.bodies) {
+      const dReal* p = dBodyGetPosition(b);
+      const dReal* v = dBodyGetLinearVel(b);
+      const dReal* w = dBodyGetAngularVel(b);
+      for (int i = 0; i < 3; ++i)
+        if (!(std::abs(p[i]) < kMaxCoord) || !(std::abs(v[i]) < kMaxSpeed) || !(std::abs(w[i]) < kMaxSpin)) return true;
+    }
+    return false;
+  }
+
+  /// Puts a diverged robot back: zero pose, upright, at rest, at its last finite position.
+  void recover(Robot& r) {
+    const Vector3d torso0 = r.bp->parts[0].position;
+    const dMatrix3 identity = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
+    for (std::size_t i = 0; i < r.bodies.size(); ++i) {
+      dBodyID b = r.bodies[i];
+      const Vector3d p = r.last_good_pos + (r.bp->parts[i].position - torso0);
+      dBodySetPosition(b, p.x(), p.y(), p.z());
+      dBodySetRotation(b, identity);
+      dBodySetLinearVel(b, 0, 0, 0);
+      dBodySetAngularVel(b, 0, 0, 0);
+      dBodySetForce(b, 0, 0, 0);
+      dBodySetTorque(b, 0, 0, 0);
+      dBodyEnable(b);
+    }
+    place_upright(r, r.last_good_pos, r.last_good_yaw);
+    r.last_vel = Vector3d::Zero();
+  }
+
+  /// Checks every robot before a step; remembers the last finite torso pose.
+  void guard() {
+    for (auto& [id, r] : robots) {
+      if (diverged(r)) {
+        logger("sim")->warn("robot {}: physics diverged at step {}; reset upright at ({:.2f}, {:.2f})", id, steps,
+                            r.last_good_pos.x(), r.last_good_pos.y());
+        ++recoveries;
+        recover(r);
+        continue;
+      }
+      const Vector3d p = to_eigen(dBodyGetPosition(r.bodies[0]));
+      const Matrix3d m = to_eigen_rot(dBodyGetRotation(r.bodies[0]));
+      r.last_good_pos = Vector3d(p.x(), p.y(), std::max(p.z(), 0.45));
+      r.last_good_yaw = std::atan2(m(1, 0), m(0, 0));
     }
   }
 
@@ -399,6 +454,7 @@ void World::translate_robot(int id, const Eigen::Vector3d& torso_pos) {
 void World::step() {
   ensure_ode();
   auto& w = *impl_;
+  w.guard();
   if (w.ball != nullptr) Impl::add_drag(w.ball, kDrag, kBallAngularDrag);
   for (auto& [id, r] : w.robots) w.pre_physics(r);
   dSpaceCollide(w.top, &w, &Impl::near_callback);
@@ -463,6 +519,8 @@ void World::set_ball(const Eigen::Vector3d& pos, const Eigen::Vector3d& vel) {
   dBodySetAngularVel(impl_->ball, 0, 0, 0);
   dBodyEnable(impl_->ball);
 }
+
+long World::divergence_resets() const { return impl_->recoveries; }
 
 double World::time() const { return static_cast<double>(impl_->steps) * nao::kCycle; }
 

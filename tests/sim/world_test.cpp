@@ -339,3 +339,39 @@ TEST(WorldFastLcp, SolvesRandomBoxProblems) {
 
 }  // namespace
 }  // namespace gaitswarm::sim
+
+namespace gaitswarm::sim {
+namespace {
+
+// A diverged state (here: a non-finite position, as an unstable step under absurd joint
+// commands leaves) must not reach ODE's collision pass, which aborts the process on it: the
+// guard puts the robot back upright at its last finite position, in both physics modes.
+void check_divergence_guard(PhysicsMode mode) {
+  WorldParams p;
+  p.physics = mode;
+  World w(p);
+  const int id = standing_robot(w);
+  EXPECT_EQ(w.divergence_resets(), 0);
+  w.translate_robot(id, {std::nan(""), 0.0, 0.4});
+  w.step();
+  EXPECT_EQ(w.divergence_resets(), 1);
+  for (int i = 0; i < 100; ++i) w.step();
+  const auto s = w.sense(id);
+  EXPECT_NEAR(s.torso.translation().x(), -3.0, 0.05);
+  EXPECT_NEAR(s.torso.translation().y(), 0.0, 0.05);
+  EXPECT_GT(s.torso.translation().z(), 0.3);  // standing on its feet again
+  for (double a : s.joint_angle) EXPECT_TRUE(std::isfinite(a));
+  EXPECT_TRUE(s.gyro.allFinite());
+  EXPECT_EQ(w.divergence_resets(), 1);
+
+  // the same for an absurd velocity
+  w.set_joint_velocity(id, nao::Joint::LKneePitch, 1e9);
+  for (int i = 0; i < 50; ++i) w.step();
+  EXPECT_TRUE(w.sense(id).torso.translation().allFinite());
+}
+
+TEST(World, DivergenceGuardExact) { check_divergence_guard(PhysicsMode::Exact); }
+TEST(World, DivergenceGuardFast) { check_divergence_guard(PhysicsMode::Fast); }
+
+}  // namespace
+}  // namespace gaitswarm::sim

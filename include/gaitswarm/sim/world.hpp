@@ -109,6 +109,10 @@ class World {
   Eigen::Vector3d ball_position() const;
   void set_ball(const Eigen::Vector3d& pos, const Eigen::Vector3d& vel = Eigen::Vector3d::Zero());
 
+  /// Robots put back by the divergence guard so far (a non-finite or absurd body state before a
+  /// step: reset upright at rest at the last finite position, with a warning, instead of ODE
+  /// aborting the process).
+  long divergence_resets() const;
   /// Simulated time of this world, s (number of steps x 0.02).
   double time() const;
 
