@@ -1,6 +1,11 @@
 #!/usr/bin/env bash
-# The main job: installs dependencies, builds gaitswarm, starts the embedded simulator and runs
-# a short job against it. Writes into runs/quickstart/.
+# The main job: installs dependencies, builds gaitswarm, trains a walking gait for a short while
+# on the embedded simulator (configs/quickstart.json: PCLPSO, 2 groups x 3 agents, one
+# `gaitswarm sim` per agent), then walks the straight protocol with the default and with the
+# optimised parameters and writes a report page.
+#
+# Writes runs/quickstart/: best.json (the optimised gait parameter file), history.csv,
+# eval_default.json, eval_best.json, report/index.html.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -9,20 +14,20 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DGAITSWARM_BUILD_TESTS=OFF -D
 cmake --build "$build" -j"$(nproc)" --target gaitswarm
 bin="$build/bin/gaitswarm"
 out=runs/quickstart
-mkdir -p "$out"
-if [ -f configs/quickstart.json ] && "$bin" train --help >/dev/null 2>&1; then
-  "$bin" train configs/quickstart.json --out "$out"
-  echo "quickstart: optimised gait parameters in $out/best.json"
-else
-  # Until gait training is wired to the agents: one NAO connected to the embedded simulator,
-  # printing what it senses, then the default gait walking 5 m on its own simulator.
-  "$bin" sim --agent-port 0 --server-port 0 --port-file "$out/ports.json" --training &
-  sim_pid=$!
-  trap 'kill $sim_pid 2>/dev/null || true' EXIT
-  for _ in $(seq 100); do [ -s "$out/ports.json" ] && break; sleep 0.1; done
-  port=$(python3 -c "import json;print(json.load(open('$out/ports.json'))['agent_port'])")
-  mport=$(python3 -c "import json;print(json.load(open('$out/ports.json'))['monitor_port'])")
-  "$bin" probe --host 127.0.0.1 --port "$port" --monitor-port "$mport" --cycles 250
-  "$bin" walk --host 127.0.0.1 --port "$port" --monitor-port "$mport" --distance 5 --json "$out/walk.json"
-  echo "quickstart: walk result in $out/walk.json"
+rm -rf "$out"  # the quick start's own output of an earlier run
+"$bin" train configs/quickstart.json --out "$out"
+echo "quickstart: optimised gait parameters in $out/best.json"
+trials=${GAITSWARM_QUICKSTART_TRIALS:-10}
+echo "quickstart: straight 15 m protocol, $trials trials each, default walk then the optimised one"
+"$bin" eval --protocol straight --trials "$trials" --json "$out/eval_default.json"
+"$bin" eval --protocol straight --trials "$trials" --params "$out/best.json" --json "$out/eval_best.json"
+python3 - "$out" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1] + "/eval_default.json"))
+b = json.load(open(sys.argv[1] + "/eval_best.json"))
+for name, r in (("default", d), ("optimised", b)):
+    print(f"quickstart: {name:9s} {r['trials']} trials, {r['falls']} falls, mean {r['mean_time_s']:.2f} s, {r['mean_speed_mps']:.3f} m/s")
+PY
+if "$bin" report "$out" >/dev/null 2>&1; then
+  echo "quickstart: report in $out/report/index.html"
 fi
