@@ -237,7 +237,7 @@ ReportResult write_report(const ReportOptions& options) {
   res.images = plots.fitness.size() + plots.parameters.size() + plots.gait.size();
   res.notes = run.notes;
   res.notes.insert(res.notes.end(), plots.notes.begin(), plots.notes.end());
-  logger("report")->info("{}: {} evaluations, {} plots in {}", res.html.string(), res.evaluations, res.images,
+  logger("report")->info("{}: evaluations {}, plots {} in {}", res.html.string(), res.evaluations, res.images,
                          res.image_dir.string());
   return res;
 }
