@@ -1,0 +1,214 @@
+#include "cli/compare_workers.hpp"
+
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "gaitswarm/common/error.hpp"
+#include "gaitswarm/common/log.hpp"
+#include "gaitswarm/common/rng.hpp"
+#include "gaitswarm/fitness/config.hpp"
+#include "gaitswarm/fitness/episode.hpp"
+
+namespace gaitswarm::cli {
+
+struct ParallelEvaluator::Worker {
+  int index = 0;
+  std::unique_ptr<OwnSimulator> sim;
+  std::unique_ptr<agent_client::FitnessBackend> backend;
+};
+
+ParallelEvaluator::ParallelEvaluator(const agent_client::TrainConfig& config, int workers, const std::atomic<bool>& stop)
+    : config_(config), stop_(stop) {
+  // Benchmark functions are microseconds each: threads would cost more than they save.
+  const int n = config_.run.objective.is_gait() ? std::max(workers, 1) : 1;
+  for (int i = 0; i < n; ++i) {
+    auto w = std::make_unique<Worker>();
+    w->index = i;
+    rebuild(*w);
+    workers_.push_back(std::move(w));
+  }
+}
+
+ParallelEvaluator::~ParallelEvaluator() = default;
+
+void ParallelEvaluator::rebuild(Worker& w) {
+  w.backend.reset();  // disconnect before the simulator goes
+  w.sim.reset();
+  agent_client::SimulatorEndpoint ep;
+  if (config_.run.objective.is_gait()) {
+    w.sim = std::make_unique<OwnSimulator>(config_.simulator.physics);
+    ep.port = w.sim->agent_port();
+    ep.monitor_port = w.sim->monitor_port();
+  }
+  w.backend = agent_client::make_backend(config_, ep);
+}
+
+const agent_client::FitnessBackend& ParallelEvaluator::backend() const { return *workers_.front()->backend; }
+
+void ParallelEvaluator::begin_run(std::uint64_t run_seed) {
+  run_seed_ = run_seed;
+  evaluations_ = 0;
+  trace_.clear();
+  best_ = optim::PbestEntry{};
+}
+
+std::vector<double> ParallelEvaluator::evaluate(std::span<const optim::Point> batch) {
+  auto log = logger("compare");
+  const std::size_t n = batch.size();
+  std::vector<double> costs(n, pso::kUnevaluated);
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> failed{0};
+  std::mutex err_mutex;
+  std::exception_ptr fatal;
+
+  auto work = [&](Worker& w) {
+    while (!stop_) {
+      const std::size_t k = next++;
+      if (k >= n) return;
+      const std::uint64_t seed = agent_client::derive_seed(run_seed_, static_cast<std::uint64_t>(evaluations_) + k);
+      for (int attempt = 0; attempt < 3 && !stop_; ++attempt) {
+        try {
+          costs[k] = w.backend->evaluate(batch[k], seed).cost;
+          break;
+        } catch (const std::invalid_argument&) {
+          std::lock_guard lock(err_mutex);
+          fatal = std::current_exception();  // a wrong point is a bug, not bad luck
+          return;
+        } catch (const std::exception& e) {
+          if (stop_) return;
+          ++failures_;
+          log->warn("worker {}: evaluation {} failed (attempt {} of 3): {}", w.index, evaluations_ + static_cast<std::int64_t>(k),
+                    attempt + 1, e.what());
+          if (attempt == 2) {
+            ++failed;  // left at +infinity: the optimiser sees it as the worst point
+            break;
+          }
+          try {
+            rebuild(w);  // a fresh simulator and backend
+          } catch (const std::exception& e2) {
+            std::lock_guard lock(err_mutex);
+            fatal = std::make_exception_ptr(std::runtime_error(std::string("worker restart failed: ") + e2.what()));
+            return;
+          }
+        }
+      }
+    }
+  };
+  if (workers_.size() == 1) {
+    work(*workers_.front());
+  } else {
+    std::vector<std::jthread> threads;
+    for (auto& w : workers_) threads.emplace_back([&work, &w] { work(*w); });
+  }
+  if (stop_) throw CompareInterrupted();
+  if (fatal) std::rethrow_exception(fatal);
+  if (n > 0 && failed.load() == static_cast<int>(n))
+    throw std::runtime_error("every evaluation of a batch failed three times; giving up");
+
+  for (std::size_t k = 0; k < n; ++k) {
+    if (costs[k] < best_.cost) best_ = optim::PbestEntry{batch[k], costs[k], evaluations_ + static_cast<std::int64_t>(k)};
+  }
+  evaluations_ += static_cast<std::int64_t>(n);
+  trace_.emplace_back(evaluations_, best_.cost);
+  if (on_batch) on_batch(evaluations_, best_.cost);
+  return costs;
+}
+
+namespace {
+
+fitness::RunnerOptions runner_options(const fitness::FitnessConfig& fc, int robot_type, const OwnSimulator& sim) {
+  fitness::RunnerOptions ro;
+  ro.fitness = fc;
+  ro.agent.robot_type = robot_type;
+  ro.agent.team_name = "gaitswarm";
+  ro.agent.sync_mode = true;
+  ro.agent.read_timeout = std::chrono::milliseconds(static_cast<long>(fc.episode.frame_timeout * 1000));
+  ro.agent.host = ro.trainer.host = "127.0.0.1";
+  ro.agent.port = static_cast<std::uint16_t>(sim.agent_port());
+  ro.trainer.port = static_cast<std::uint16_t>(sim.monitor_port());
+  return ro;
+}
+
+}  // namespace
+
+void run_protocol_jobs(std::vector<ProtocolJob>& jobs, const std::string& fitness_file, const std::string& physics,
+                       int workers, const std::atomic<bool>& stop, const std::function<void(int, int)>& progress) {
+  if (jobs.empty()) return;
+  auto log = logger("compare");
+  const fitness::FitnessConfig fc = fitness::load_fitness_config(fitness_file);
+  int total = 0;
+  for (const auto& j : jobs)
+    total += j.params.trials * (j.params.protocol == fitness::Protocol::Straight ? 1 : static_cast<int>(j.params.angles.size()));
+  std::atomic<int> done{0};
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> running{0};
+
+  auto work = [&](int index) {
+    std::unique_ptr<OwnSimulator> sim;
+    std::unique_ptr<fitness::EpisodeRunner> runner;
+    auto restart = [&]() -> bool {
+      runner.reset();
+      sim.reset();
+      try {
+        sim = std::make_unique<OwnSimulator>(physics);
+        runner = std::make_unique<fitness::EpisodeRunner>(runner_options(fc, jobs.front().walk.robot_type, *sim));
+        if (auto err = runner->connect()) {
+          log->error("test worker {}: cannot connect: {}", index, err->message);
+          return false;
+        }
+        return true;
+      } catch (const std::exception& e) {
+        log->error("test worker {}: cannot start a simulator: {}", index, e.what());
+        return false;
+      }
+    };
+    if (!restart()) return;
+    while (!stop) {
+      const std::size_t ji = next++;
+      if (ji >= jobs.size()) return;
+      ProtocolJob& job = jobs[ji];
+      const auto& pp = job.params;
+      const std::vector<double> angles = pp.protocol == fitness::Protocol::Straight ? std::vector<double>{0.0} : pp.angles;
+      Rng seeds(pp.seed);  // the same trial seeds as `gaitswarm eval --seed`
+      for (const double angle : angles) {
+        for (int i = 0; i < pp.trials && !stop; ++i) {
+          fitness::TrialRecord rec;
+          rec.index = i;
+          rec.angle = angle;
+          rec.seed = seeds.split();
+          rec.outcome = runner->run(job.walk, fitness::protocol_goal(pp, angle), fitness::protocol_start(pp), rec.seed);
+          const bool lost = !rec.outcome.ok() && (rec.outcome.error->kind == fitness::EpisodeErrorKind::Connection ||
+                                                  rec.outcome.error->kind == fitness::EpisodeErrorKind::Timeout);
+          if (!rec.outcome.ok()) log->warn("test {} trial {}: {}", job.label, i, rec.outcome.error->message);
+          job.records.push_back(std::move(rec));
+          ++done;
+          if (lost && !stop && !restart()) return;
+        }
+      }
+      job.complete = !stop;
+    }
+  };
+  const int n = std::max(1, std::min<int>(workers, static_cast<int>(jobs.size())));
+  {
+    std::vector<std::jthread> threads;
+    running = n;
+    for (int i = 0; i < n; ++i)
+      threads.emplace_back([&work, &running, i] {
+        work(i);
+        --running;
+      });
+    int last = -1;
+    while (running > 0) {
+      if (const int d = done.load(); d != last) {
+        last = d;
+        progress(d, total);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));  // progress display period
+    }
+  }
+  progress(done.load(), total);
+}
+
+}  // namespace gaitswarm::cli

@@ -1,0 +1,80 @@
+#pragma once
+// The parallel evaluation of `gaitswarm compare`: N workers, each with its own simulator
+// (gait objectives: a `gaitswarm sim --training` child) and its own fitness backend instance.
+// A batch is split across the workers; the seed of evaluation i of a run is
+// derive_seed(run seed, i), whichever worker evaluates it, so a run's episode seeds are
+// reproducible. The final test protocols run on the same kind of workers.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "cli/own_simulator.hpp"
+#include "gaitswarm/agent_client/fitness_backend.hpp"
+#include "gaitswarm/agent_client/train_config.hpp"
+#include "gaitswarm/fitness/protocol.hpp"
+#include "gaitswarm/optim/optimizer.hpp"
+#include "gaitswarm/walk_engine/parameters.hpp"
+
+namespace gaitswarm::cli {
+
+/// Thrown out of evaluate() once `stop` is set (Ctrl-C).
+struct CompareInterrupted : std::runtime_error {
+  CompareInterrupted() : std::runtime_error("interrupted") {}
+};
+
+class ParallelEvaluator final : public optim::Evaluator {
+ public:
+  /// `config` names the objective (run.objective) and the physics (simulator.physics).
+  /// Starts `workers` simulators (gait) and backends. Throws ConfigError / runtime_error.
+  ParallelEvaluator(const agent_client::TrainConfig& config, int workers, const std::atomic<bool>& stop);
+  ~ParallelEvaluator() override;
+
+  /// Starts a new run: evaluation indices restart at 0, seeds derive from `run_seed`.
+  void begin_run(std::uint64_t run_seed);
+  std::vector<double> evaluate(std::span<const optim::Point> batch) override;
+
+  /// Called on the calling thread after each batch with (evaluations of this run, best cost).
+  std::function<void(std::int64_t, double)> on_batch;
+
+  const agent_client::FitnessBackend& backend() const;
+  std::int64_t evaluations() const { return evaluations_; }
+  /// (evaluations, best cost) after each completed batch of the current run.
+  const std::vector<std::pair<std::int64_t, double>>& trace() const { return trace_; }
+  const optim::PbestEntry& best() const { return best_; }
+  int failures() const { return failures_; }
+
+ private:
+  struct Worker;
+  void rebuild(Worker& w);
+  agent_client::TrainConfig config_;
+  const std::atomic<bool>& stop_;
+  std::vector<std::unique_ptr<Worker>> workers_;
+  std::uint64_t run_seed_ = 1;
+  std::int64_t evaluations_ = 0;
+  std::vector<std::pair<std::int64_t, double>> trace_;
+  optim::PbestEntry best_;
+  std::atomic<int> failures_{0};
+};
+
+/// One test job: a walk run through one protocol (straight, or turn at the given angles).
+struct ProtocolJob {
+  std::string label;                  ///< algorithm name or "default"
+  walk_engine::WalkParameters walk;
+  fitness::ProtocolParams params;
+  std::vector<fitness::TrialRecord> records;  ///< filled by run_protocol_jobs
+  bool complete = false;
+};
+
+/// Runs the jobs on `workers` own simulators (one EpisodeRunner each), `fitness_file` the episode
+/// config. `progress(done, total)` is called on the calling thread. Stops early when `stop` is set
+/// (jobs left incomplete).
+void run_protocol_jobs(std::vector<ProtocolJob>& jobs, const std::string& fitness_file, const std::string& physics,
+                       int workers, const std::atomic<bool>& stop, const std::function<void(int, int)>& progress);
+
+}  // namespace gaitswarm::cli
