@@ -5,7 +5,7 @@
 //
 //   gaitswarm_walk_harness --params configs/walk/default.json --trials 20 --distance 15
 //   gaitswarm_walk_harness --turn 1.0 --time 10 --csv turn.csv
-//   gaitswarm_walk_harness --path "f:4,t:3.2,f:3,t:-3.2,f:3" --csv path.csv
+//   gaitswarm_walk_harness --turn 0.8 --path "f:4,t:2,f:3,r:2,f:3" --csv path.csv
 //   gaitswarm_walk_harness --waypoints "2,0;3,1;3,2;1,2" --time 60 --csv waypoints.csv
 //
 // Straight walks (no --path/--waypoints, no --side/--turn) steer onto the start line (world +x)
@@ -55,7 +55,7 @@ we::SensorData to_sensors(const sim::RobotSense& r, double time) {
 }
 
 struct Segment {
-  char kind;     // 'f' forward, 's' side, 't' turn, 'w' wait
+  char kind;     // 'f' forward, 's' side, 't' turn (--turn), 'r' turn the other way (-turn), 'w' wait
   double value;  // seconds
 };
 
@@ -65,7 +65,10 @@ std::vector<Segment> parse_path(const std::string& text) {
   std::string item;
   while (std::getline(ss, item, ',')) {
     if (item.size() < 3 || item[1] != ':') throw std::invalid_argument("bad path segment " + item);
-    out.push_back({item[0], std::stod(item.substr(2))});
+    const double seconds = std::stod(item.substr(2));
+    if (std::string("fstrw").find(item[0]) == std::string::npos || !(seconds >= 0))
+      throw std::invalid_argument("bad path segment " + item + " (kind f/s/t/r/w, seconds >= 0)");
+    out.push_back({item[0], seconds});
   }
   return out;
 }
@@ -107,7 +110,7 @@ int main(int argc, char** argv) {
   app.add_option("--forward", forward);
   app.add_option("--side", side);
   app.add_option("--turn", turn);
-  app.add_option("--path", path_text, "segments kind:seconds, kind f/s/t/w (uses --forward/--side/--turn)");
+  app.add_option("--path", path_text, "segments kind:seconds, kind f/s/t/r/w (forward, side, turn, turn back, wait; uses --forward/--side/--turn)");
   app.add_option("--noise-xy", noise_xy, "start position noise (m), like beam noise");
   app.add_option("--noise-yaw", noise_yaw, "start yaw noise (rad)");
   app.add_option("--csv", csv, "telemetry of the first trial");
@@ -192,6 +195,7 @@ int main(int argc, char** argv) {
               if (s.kind == 'f') req = {forward, 0, 0};
               if (s.kind == 's') req = {0, side, 0};
               if (s.kind == 't') req = {0, 0, turn};
+              if (s.kind == 'r') req = {0, 0, -turn};
               break;
             }
             acc += s.value;

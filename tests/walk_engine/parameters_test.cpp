@@ -52,4 +52,12 @@ TEST(WalkParameters, UnknownKeysAndOutOfRangeValuesAreRejected) {
   EXPECT_EQ(p.robot_type, 3);
 }
 
+// docs/walk_engine.md "What changed": the double support carries the COM at the single-support
+// mean speed when com_next = T_s / (2 (T_s + T_d)); the default keeps that relation.
+TEST(WalkParameters, DefaultComNextMatchesTheTiming) {
+  const auto table = we::load_parameter_table(kDir + "parameters.json");
+  const auto p = we::load_walk_parameters(kDir + "default.json", table);
+  EXPECT_NEAR(p.com_next, p.step_time / (2 * (p.step_time + p.double_support_time)), 0.005);
+}
+
 }  // namespace

@@ -22,8 +22,11 @@ struct WalkRun {
   we::WalkPhase final_phase = we::WalkPhase::Starting;
 };
 
-WalkRun walk(const we::WalkParameters& params, double walk_s, double stop_s) {
-  sim::World world;
+WalkRun walk(const we::WalkParameters& params, double walk_s, double stop_s,
+             sim::PhysicsMode physics = sim::PhysicsMode::Exact) {
+  sim::WorldParams wp;
+  wp.physics = physics;
+  sim::World world(wp);
   const int id = world.add_robot(params.robot_type);
   world.place_robot(id, {-5, 0, 0.40}, -std::numbers::pi / 2);
   we::WalkEngine engine(params);
@@ -83,5 +86,17 @@ TEST(WorldWalk, DefaultGaitWalksForwardStraightAndStopsStanding) {
   EXPECT_GT(r.forward, 1.2);      // >= 0.3 m/s over 4 s including the start ramp
   EXPECT_LT(std::abs(r.lateral), 0.15);
   EXPECT_LT(r.com_rms, 0.03);     // measured (FK) COM follows the plan
+  EXPECT_EQ(r.final_phase, we::WalkPhase::Standing);
+}
+
+// The trainer and eval use fast physics by default: the default gait must hold there too.
+TEST(WorldWalk, DefaultGaitWalksForwardInFastPhysics) {
+  const std::string src = GAITSWARM_SOURCE_DIR;
+  const auto table = we::load_parameter_table(src + "/configs/walk/parameters.json");
+  const auto params = we::load_walk_parameters(src + "/configs/walk/default.json", table);
+  const WalkRun r = walk(params, 4.0, 1.5, sim::PhysicsMode::Fast);
+  EXPECT_GT(r.min_z, 0.28) << "fell";
+  EXPECT_GT(r.forward, 1.2);
+  EXPECT_LT(std::abs(r.lateral), 0.15);
   EXPECT_EQ(r.final_phase, we::WalkPhase::Standing);
 }
