@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "gaitswarm/common/config.hpp"
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/fitness/backend.hpp"
 #include "gaitswarm/fitness/config.hpp"
@@ -34,12 +35,31 @@ fs::path resolve_config_path(const std::string& path) {
 
 namespace {
 
+/// The base walk of a gait objective. A walk config ({optimised, fixed}) is read as it is; a
+/// training result (best.json: {parameters, describe.base}) overlays its parameters on the
+/// base it was trained from (describe.base, else configs/walk/default.json), so that layered
+/// learning keeps the fixed parameters of stage 1 in stage 2.
+walk_engine::WalkParameters load_base(const std::string& path, const std::vector<walk_engine::ParameterSpec>& table,
+                                      int depth = 0) {
+  const fs::path file = resolve_config_path(path);
+  ConfigReader r = ConfigReader::from_file(file);
+  const nlohmann::json& j = r.json();
+  walk_engine::WalkParameters under{};
+  if (j.is_object() && j.contains("parameters")) {
+    if (depth > 8) throw ConfigError(file.string() + ": describe.base chain is too long (a loop?)");
+    std::string below = "configs/walk/default.json";
+    if (auto d = j.find("describe"); d != j.end() && d->is_object() && d->contains("base") && d->at("base").is_string())
+      below = d->at("base").get<std::string>();
+    under = load_base(below, table, depth + 1);
+  }
+  return walk_engine::load_walk_parameter_file(file, under, table);
+}
+
 class NaoEpisodeBackend final : public FitnessBackend {
  public:
   NaoEpisodeBackend(const TrainConfig& config, const SimulatorEndpoint& sim)
       : table_(walk_engine::load_parameter_table(resolve_config_path(config.run.objective.parameter_space))),
-        base_(walk_engine::load_walk_parameter_file(resolve_config_path(config.run.objective.base),
-                                                    walk_engine::WalkParameters{}, table_)),
+        base_(load_base(config.run.objective.base, table_)),
         backend_(runner_options(config, sim, base_), base_, table_),
         base_file_(config.run.objective.base) {
     const auto& names = walk_engine::optimised_names();

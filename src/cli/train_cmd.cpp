@@ -21,6 +21,7 @@
 #include <boost/asio/ip/tcp.hpp>
 
 #include "cli/commands.hpp"
+#include "agent_client/nao_backend.hpp"
 #include "gaitswarm/agent_client/fitness_backend.hpp"
 #include "gaitswarm/agent_client/run_files.hpp"
 #include "gaitswarm/agent_client/train_config.hpp"
@@ -36,7 +37,11 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 std::atomic<int> g_signal{0};
-extern "C" void on_train_signal(int sig) { g_signal = sig; }
+std::atomic<bool> g_interrupted{false};  // set by Ctrl-C, never cleared (layered stages stop)
+extern "C" void on_train_signal(int sig) {
+  g_signal = sig;
+  g_interrupted = true;
+}
 
 struct Proc {
   std::string name;             // "master", "swap0", "agent0.3"
@@ -374,17 +379,111 @@ int run_train(const TrainArgs& a) {
   return master_ok ? 0 : 1;
 }
 
+/// Layered learning (Tao et al. 2021): a config {"layered": [{"name": N, "config": FILE,
+/// "base": "previous"}, ...]} trains its stages in order into DIR/<name>/; a stage with
+/// "base": "previous" starts from the previous stage's best.json (objective.base). A stage that
+/// already finished (best.json with a stop reason) is kept, so --resume DIR continues where a
+/// crash left off. Writes DIR/layered.json with every stage's result.
+bool is_layered(const fs::path& config) {
+  try {
+    const auto j = nlohmann::json::parse(agent_client::read_file(config));
+    return j.is_object() && j.contains("layered");
+  } catch (const std::exception&) {
+    return false;  // the normal path reports the error
+  }
+}
+
+int run_layered(const TrainArgs& a) {
+  auto log = logger("train");
+  const bool resume = !a.resume.empty();
+  const fs::path dir = resume ? fs::path(a.resume) : (a.out.empty() ? fs::path("runs") / fs::path(a.config).stem() : fs::path(a.out));
+  const fs::path src = resume ? dir / "layered_config.json" : fs::path(a.config);
+  const auto j = nlohmann::json::parse(agent_client::read_file(src), nullptr, false);
+  if (j.is_discarded() || !j.is_object()) throw gaitswarm::ConfigError(src.string() + ": not a JSON object");
+  for (const auto& [k, v] : j.items())
+    if (k != "layered") throw gaitswarm::ConfigError(src.string() + ": key \"" + k + "\": unknown (a layered config has only \"layered\")");
+  const auto& stages = j.at("layered");
+  if (!stages.is_array() || stages.empty()) throw gaitswarm::ConfigError(src.string() + ": key \"layered\" must be a non-empty array of stages");
+  std::vector<std::pair<std::string, nlohmann::json>> plan;  // name, stage config
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    const auto& st = stages[i];
+    const std::string where = src.string() + ": layered[" + std::to_string(i) + "]";
+    if (!st.is_object() || !st.contains("name") || !st.at("name").is_string() || !st.contains("config") || !st.at("config").is_string())
+      throw gaitswarm::ConfigError(where + " needs \"name\" and \"config\" (strings)");
+    for (const auto& [k, v] : st.items())
+      if (k != "name" && k != "config" && k != "base") throw gaitswarm::ConfigError(where + ": key \"" + k + "\": unknown");
+    const std::string name = st.at("name").get<std::string>();
+    if (name.empty() || name.find('/') != std::string::npos || name.find("..") != std::string::npos)
+      throw gaitswarm::ConfigError(where + ": bad stage name \"" + name + "\"");
+    auto cfg = nlohmann::json::parse(agent_client::read_file(agent_client::resolve_config_path(st.at("config").get<std::string>())));
+    if (st.contains("base")) {
+      if (st.at("base") != "previous" || i == 0) throw gaitswarm::ConfigError(where + ": \"base\" can only be \"previous\", from the second stage on");
+      if (!cfg.contains("objective") || cfg.at("objective").value("function", "") != "gait")
+        throw gaitswarm::ConfigError(where + ": \"base\": \"previous\" needs a gait objective");
+      cfg["objective"]["base"] = fs::absolute(dir / plan.back().first / "best.json").string();
+    }
+    agent_client::parse_train_config(cfg, where);  // validate every stage before training any
+    plan.emplace_back(name, std::move(cfg));
+  }
+  fs::create_directories(dir);
+  if (!resume) agent_client::atomic_write_file(dir / "layered_config.json", j.dump(2) + "\n");
+  nlohmann::json summary = {{"stages", nlohmann::json::array()}};
+  for (const auto& [name, cfg] : plan) {
+    const fs::path sdir = dir / name;
+    nlohmann::json best;
+    try {
+      best = nlohmann::json::parse(agent_client::read_file(sdir / "best.json"));
+    } catch (const std::exception&) {
+    }
+    const bool finished = best.is_object() && best.contains("stop_reason") && !best.at("stop_reason").is_null();
+    if (!finished) {
+      log->info("layered learning: stage {} ({})", name, sdir.string());
+      TrainArgs sa = a;
+      sa.resume.clear();
+      if (fs::exists(sdir / "master.json")) {
+        sa.resume = sdir.string();
+      } else {
+        fs::create_directories(dir);
+        const fs::path cf = dir / (name + ".json");
+        agent_client::atomic_write_file(cf, cfg.dump(2) + "\n");
+        sa.config = cf.string();
+        sa.out = sdir.string();
+      }
+      const int rc = run_train(sa);
+      if (g_interrupted) {
+        log->info("interrupted in stage {}; `gaitswarm train --resume {}` continues", name, dir.string());
+        return 130;
+      }
+      if (rc != 0) {
+        log->error("stage {} did not finish (exit {}); `gaitswarm train --resume {}` continues", name, rc, dir.string());
+        return rc;
+      }
+      best = nlohmann::json::parse(agent_client::read_file(sdir / "best.json"));
+    } else {
+      log->info("layered learning: stage {} finished already (fitness {})", name, best.at("fitness").dump());
+    }
+    summary["stages"].push_back({{"name", name}, {"best", (sdir / "best.json").string()}, {"fitness", best.at("fitness")},
+                                 {"evaluations", best.at("evaluations")}});
+  }
+  agent_client::atomic_write_file(dir / "layered.json", summary.dump(2) + "\n");
+  log->info("layered learning finished: {}", (dir / "layered.json").string());
+  return 0;
+}
+
 }  // namespace
 
 void add_train(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<TrainArgs>();
   auto* sub = app.add_subcommand("train", "run the whole training topology on this host (master, swaps, agents)");
-  sub->add_option("config", a->config, "run config (configs/bench/*.json schema)");
+  sub->add_option("config", a->config, "run config (configs/bench/*.json schema), or a layered config (configs/layered.json)");
   sub->add_option("--out", a->out, "run directory (default runs/<date>-<config name>)");
   sub->add_option("--resume", a->resume, "continue the run in this directory after a crash or Ctrl-C");
   sub->add_option("--token-file", a->token_file, "shared secret (default: $GAITSWARM_TOKEN, else a new RUN/token)");
   sub->add_option("--max-restarts", a->max_restarts, "restarts allowed per process")->capture_default_str();
-  sub->callback([a, &exit_code] { exit_code = run_train(*a); });
+  sub->callback([a, &exit_code] {
+    const bool layered = a->resume.empty() ? is_layered(a->config) : fs::exists(fs::path(a->resume) / "layered_config.json");
+    exit_code = layered ? run_layered(*a) : run_train(*a);
+  });
 }
 
 }  // namespace gaitswarm::cli

@@ -34,7 +34,7 @@ namespace we = walk_engine;
 struct WalkOptions {
   std::string params, table;
   double forward = 1.0, side = 0, turn = 0;
-  double distance = 5.0, time = 30.0;
+  double distance = 5.0, time = 120.0;
   std::string host;
   int port = 3100, monitor_port = 3200, type = -1;
   double start_x = -8.0, start_y = 0.0, start_yaw_deg = 0.0;

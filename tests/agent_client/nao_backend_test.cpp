@@ -94,3 +94,22 @@ TEST_F(NaoBackend, MissingFileIsAConfigError) {
 
 }  // namespace
 }  // namespace gaitswarm::agent_client
+
+namespace gaitswarm::agent_client {
+namespace {
+
+TEST_F(NaoBackend, ATrainingResultAsBaseStartsAtItsParameters) {
+  auto c = gait_config(0.1);
+  c.run.objective.base = "configs/walk/pclpso_straight.json";  // a best.json of `gaitswarm train`
+  const auto b = make_backend(c);
+  std::ifstream in(GAITSWARM_SOURCE_DIR "/configs/walk/pclpso_straight.json");
+  const auto best = nlohmann::json::parse(in);
+  const auto start = b->start_point();
+  ASSERT_TRUE(start.has_value());
+  const auto names = b->parameter_names();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    EXPECT_DOUBLE_EQ((*start)[i], best.at("parameters").at(names[i]).get<double>()) << names[i];
+}
+
+}  // namespace
+}  // namespace gaitswarm::agent_client

@@ -25,14 +25,18 @@ TEST(Steering, TargetAheadLeftBehind) {
   EXPECT_NEAR(ahead.forward, p.forward_speed, 1e-12);
   EXPECT_NEAR(ahead.turn, 0.0, 1e-12);
   EXPECT_NEAR(ahead.side, 0.0, 1e-12);
-  const auto left = steer(p, {0, 0, 0}, {1, 1});  // 45 deg left
-  EXPECT_NEAR(left.turn, std::min(p.max_turn_rate, p.turn_gain * kPi / 4), 1e-12);
-  EXPECT_NEAR(left.forward, p.forward_speed * std::cos(kPi / 4), 1e-12);
+  const double a15 = 15 * kPi / 180;  // under slow_angle (20 deg): walk while turning
+  const auto left = steer(p, {0, 0, 0}, {3 * std::cos(a15), 3 * std::sin(a15)});
+  EXPECT_NEAR(left.turn, std::min(p.max_turn_rate, p.turn_gain * a15), 1e-12);
+  EXPECT_NEAR(left.forward, p.forward_speed * std::cos(a15), 1e-12);
   EXPECT_DOUBLE_EQ(left.side, 0.0);  // far from the target: turn, no side steps
-  const auto near_left = steer(p, {0, 0, 0}, {0.2, 0.1});  // inside slow_radius: side steps
+  const auto wide = steer(p, {0, 0, 0}, {1, 1});  // 45 deg left, over slow_angle: turn on the spot
+  EXPECT_DOUBLE_EQ(wide.forward, 0.0);
+  EXPECT_NEAR(wide.turn, std::min(p.max_turn_rate, p.turn_gain * kPi / 4), 1e-12);
+  const auto near_left = steer(p, {0, 0, 0}, {0.3, 0.05});  // inside slow_radius: side steps
   EXPECT_GT(near_left.side, 0.0);
   EXPECT_LE(near_left.side, p.max_side_speed);
-  EXPECT_LT(near_left.forward, p.forward_speed * std::cos(std::atan2(0.1, 0.2)));  // ramped down
+  EXPECT_LT(near_left.forward, p.forward_speed * std::cos(std::atan2(0.05, 0.3)));  // ramped down
   const auto there = steer(p, {1, 1, 0}, {1.01, 1.0});  // within arrive_radius: stand
   EXPECT_DOUBLE_EQ(there.forward, 0.0);
   EXPECT_DOUBLE_EQ(there.turn, 0.0);
