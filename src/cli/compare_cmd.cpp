@@ -5,6 +5,7 @@
 // walks are written to DIR. Ctrl-C stops at the next evaluation; what is done is written.
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -57,6 +59,7 @@ struct RunRecord {
   std::int64_t evaluations = 0;
   double wall_s = 0;
   bool complete = false;
+  int failed_evaluations = 0;  ///< scored as failed_fitness (no result)
 };
 
 std::string fmt(double v, int prec) {
@@ -278,11 +281,6 @@ struct TestResults {
   fitness::ProtocolParams straight_params, turn_params;
 };
 
-std::string paper_cell(const std::string& label, const std::function<std::optional<double>(const std::string&)>& get, int prec) {
-  if (auto v = get(label)) return fmt(*v, prec);
-  return "—";
-}
-
 void write_tables(const fs::path& dir, const CompareConfig& cfg, const std::vector<RunRecord>& runs, const TestResults* t,
                   bool gait, bool interrupted) {
   std::ostringstream md;
@@ -365,6 +363,7 @@ void write_summary(const fs::path& dir, const CompareConfig& cfg, const std::vec
                   {"best_fitness", r.best.valid() ? json(to_fitness(r.best.cost, gait)) : json(nullptr)},
                   {"best_evaluation", r.best.origin},
                   {"wall_s", r.wall_s},
+                  {"failed_evaluations", r.failed_evaluations},
                   {"complete", r.complete}});
   j["runs"] = rs;
   json al = json::object();
@@ -450,7 +449,7 @@ int run_compare(const CompareArgs& a) {
   int failures = 0;
   bool interrupted = false;
   {
-    ParallelEvaluator ev(tc, cfg.workers, g_compare_stop);
+    ParallelEvaluator ev(tc, cfg.workers, gait ? -cfg.failed_fitness : 1e300, g_compare_stop);
     const auto& backend = ev.backend();
     names = backend.parameter_names();
     const pso::SearchBox box = backend.box(), init = backend.init_box();
@@ -493,10 +492,12 @@ int run_compare(const CompareArgs& a) {
           interrupted = true;
         }
         rec.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+        rec.failed_evaluations = ev.failed_evaluations();
         done_evals += rec.evaluations;
         progress.show(head + (rec.complete ? " done" : " interrupted") + ": " + std::to_string(rec.evaluations) +
                           " evaluations, best " + (gait ? "fitness " : "cost ") +
-                          fmt(rec.best.valid() ? to_fitness(rec.best.cost, gait) : NAN, 4) + " in " + fmt_duration(rec.wall_s),
+                          fmt(rec.best.valid() ? to_fitness(rec.best.cost, gait) : NAN, 4) + " in " + fmt_duration(rec.wall_s) +
+                          (rec.failed_evaluations ? ", " + std::to_string(rec.failed_evaluations) + " failed evaluations" : ""),
                       true);
         progress.end_line();
         runs.push_back(std::move(rec));

@@ -96,6 +96,7 @@ CompareConfig parse_compare_config(const json& j, const std::string& source) {
   r.read("max_evaluations", c.max_evaluations, std::int64_t{1}, std::int64_t{1000000000});
   r.read("population", c.population, 2, 100000);
   r.read("workers", c.workers, 1, 64);
+  r.read("failed_fitness", c.failed_fitness, -1e6, 1e6);
   if (!r.has("objective")) r.fail("objective", "is required (the objective block of a run config)");
   c.objective = object_block(r, "objective");
   {

@@ -12,6 +12,7 @@
 //     "swarm": {"groups": 2, "exchange_period": 5, "pool_update": "per_iteration"},  // pclpso
 //     "objective": {...},          // the objective block of configs/straight.json
 //     "workers": 2,                // parallel evaluators (one simulator each)
+//     "failed_fitness": -10,       // fitness of an evaluation that produced none (reset failed)
 //     "simulator": {"physics": "fast"},
 //     "clpso": {...}, "pso": {...}, "cmaes": {...}, "ga": {...}, "cfo": {...},  // overrides
 //     "protocol": {"trials": 20, "distance": 15, "angles_deg": [30, 45, 60, 90],
@@ -46,6 +47,9 @@ struct CompareConfig {
   std::int64_t max_evaluations = 600;
   int population = 10;
   int workers = 2;
+  /// Fitness given to an evaluation without a result (the robot could not be reset into the
+  /// walk's stance twice, or the simulator was lost three times); gait only.
+  double failed_fitness = -10.0;
   std::string physics = "fast";
   CompareProtocol protocol;
   nlohmann::json objective;           ///< verbatim, validated through read_run_config

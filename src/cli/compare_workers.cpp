@@ -8,6 +8,7 @@
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/common/log.hpp"
 #include "gaitswarm/common/rng.hpp"
+#include "gaitswarm/fitness/backend.hpp"
 #include "gaitswarm/fitness/config.hpp"
 #include "gaitswarm/fitness/episode.hpp"
 
@@ -19,8 +20,9 @@ struct ParallelEvaluator::Worker {
   std::unique_ptr<agent_client::FitnessBackend> backend;
 };
 
-ParallelEvaluator::ParallelEvaluator(const agent_client::TrainConfig& config, int workers, const std::atomic<bool>& stop)
-    : config_(config), stop_(stop) {
+ParallelEvaluator::ParallelEvaluator(const agent_client::TrainConfig& config, int workers, double failed_cost,
+                                     const std::atomic<bool>& stop)
+    : config_(config), stop_(stop), failed_cost_(failed_cost) {
   // Benchmark functions are microseconds each: threads would cost more than they save.
   const int n = config_.run.objective.is_gait() ? std::max(workers, 1) : 1;
   for (int i = 0; i < n; ++i) {
@@ -50,6 +52,7 @@ const agent_client::FitnessBackend& ParallelEvaluator::backend() const { return 
 void ParallelEvaluator::begin_run(std::uint64_t run_seed) {
   run_seed_ = run_seed;
   evaluations_ = 0;
+  failed_evaluations_ = 0;
   trace_.clear();
   best_ = optim::PbestEntry{};
 }
@@ -68,30 +71,44 @@ std::vector<double> ParallelEvaluator::evaluate(std::span<const optim::Point> ba
       const std::size_t k = next++;
       if (k >= n) return;
       const std::uint64_t seed = agent_client::derive_seed(run_seed_, static_cast<std::uint64_t>(evaluations_) + k);
-      for (int attempt = 0; attempt < 3 && !stop_; ++attempt) {
+      bool scored = false;
+      for (int attempt = 0; attempt < 3 && !stop_ && !scored; ++attempt) {
+        std::string why;
+        bool parameters_suspect = false;
         try {
           costs[k] = w.backend->evaluate(batch[k], seed).cost;
+          scored = true;
           break;
         } catch (const std::invalid_argument&) {
           std::lock_guard lock(err_mutex);
           fatal = std::current_exception();  // a wrong point is a bug, not bad luck
           return;
+        } catch (const fitness::EvaluationError& e) {
+          why = e.what();
+          // A stance the robot cannot be reset into is (nearly always) the parameters' doing:
+          // one more try on the same simulator, then the point is scored as failed.
+          parameters_suspect = e.kind() == fitness::EpisodeErrorKind::ResetFailed;
         } catch (const std::exception& e) {
-          if (stop_) return;
-          ++failures_;
-          log->warn("worker {}: evaluation {} failed (attempt {} of 3): {}", w.index, evaluations_ + static_cast<std::int64_t>(k),
-                    attempt + 1, e.what());
-          if (attempt == 2) {
-            ++failed;  // left at +infinity: the optimiser sees it as the worst point
-            break;
-          }
-          try {
-            rebuild(w);  // a fresh simulator and backend
-          } catch (const std::exception& e2) {
-            std::lock_guard lock(err_mutex);
-            fatal = std::make_exception_ptr(std::runtime_error(std::string("worker restart failed: ") + e2.what()));
-            return;
-          }
+          why = e.what();
+        }
+        if (stop_) return;
+        ++failures_;
+        const auto index = evaluations_ + static_cast<std::int64_t>(k);
+        if (attempt == 2 || (parameters_suspect && attempt == 1)) {
+          log->warn("worker {}: evaluation {} failed {} times ({}); scored as the failed-evaluation cost {}", w.index, index,
+                    attempt + 1, why, failed_cost_);
+          costs[k] = failed_cost_;
+          ++failed;
+          break;
+        }
+        log->debug("worker {}: evaluation {} failed (attempt {}): {}", w.index, index, attempt + 1, why);
+        if (parameters_suspect) continue;
+        try {
+          rebuild(w);  // a fresh simulator and backend
+        } catch (const std::exception& e2) {
+          std::lock_guard lock(err_mutex);
+          fatal = std::make_exception_ptr(std::runtime_error(std::string("worker restart failed: ") + e2.what()));
+          return;
         }
       }
     }
@@ -104,8 +121,7 @@ std::vector<double> ParallelEvaluator::evaluate(std::span<const optim::Point> ba
   }
   if (stop_) throw CompareInterrupted();
   if (fatal) std::rethrow_exception(fatal);
-  if (n > 0 && failed.load() == static_cast<int>(n))
-    throw std::runtime_error("every evaluation of a batch failed three times; giving up");
+  failed_evaluations_ += failed.load();
 
   for (std::size_t k = 0; k < n; ++k) {
     if (costs[k] < best_.cost) best_ = optim::PbestEntry{batch[k], costs[k], evaluations_ + static_cast<std::int64_t>(k)};

@@ -31,8 +31,11 @@ struct CompareInterrupted : std::runtime_error {
 class ParallelEvaluator final : public optim::Evaluator {
  public:
   /// `config` names the objective (run.objective) and the physics (simulator.physics).
-  /// Starts `workers` simulators (gait) and backends. Throws ConfigError / runtime_error.
-  ParallelEvaluator(const agent_client::TrainConfig& config, int workers, const std::atomic<bool>& stop);
+  /// Starts `workers` simulators (gait) and backends. An evaluation that fails (reset failed
+  /// twice, or three times with a fresh simulator) is scored `failed_cost` (finite: CFO's masses
+  /// need finite values) and counted. Throws ConfigError / runtime_error.
+  ParallelEvaluator(const agent_client::TrainConfig& config, int workers, double failed_cost,
+                    const std::atomic<bool>& stop);
   ~ParallelEvaluator() override;
 
   /// Starts a new run: evaluation indices restart at 0, seeds derive from `run_seed`.
@@ -47,13 +50,17 @@ class ParallelEvaluator final : public optim::Evaluator {
   /// (evaluations, best cost) after each completed batch of the current run.
   const std::vector<std::pair<std::int64_t, double>>& trace() const { return trace_; }
   const optim::PbestEntry& best() const { return best_; }
+  /// Failed attempts over all runs; evaluations of the current run scored as failed.
   int failures() const { return failures_; }
+  int failed_evaluations() const { return failed_evaluations_; }
 
  private:
   struct Worker;
   void rebuild(Worker& w);
   agent_client::TrainConfig config_;
   const std::atomic<bool>& stop_;
+  double failed_cost_;
+  int failed_evaluations_ = 0;
   std::vector<std::unique_ptr<Worker>> workers_;
   std::uint64_t run_seed_ = 1;
   std::int64_t evaluations_ = 0;
