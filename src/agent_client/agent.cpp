@@ -197,9 +197,32 @@ void Agent::evaluate(std::uint64_t iteration) {
         if (*alive) finish_evaluation(iteration, x, std::move(e), secs);
       });
     } catch (const std::exception& ex) {
-      logger("agent")->error("evaluation failed ({}); retrying in 1 s", ex.what());
-      asio::post(io_, [this, alive, iteration] {
+      const std::string what = ex.what();
+      asio::post(io_, [this, alive, iteration, what] {
         if (!*alive) return;
+        // An evaluation that keeps failing (a reset that never takes, a simulator that stays
+        // away) is given up after kMaxEvalAttempts: the particle keeps its pbest, the report
+        // says "not evaluated", and the run goes on instead of waiting forever.
+        constexpr int kMaxEvalAttempts = 5;
+        if (++eval_failures_ >= kMaxEvalAttempts) {
+          logger("agent")->error("evaluation failed {} times ({}); skipping it, the particle keeps its pbest",
+                                 eval_failures_, what);
+          eval_failures_ = 0;
+          evaluating_ = false;
+          if (finished_ || !particle_) return;
+          pso::skip_evaluation(*particle_);
+          net::Report r;
+          r.iteration = iteration;
+          r.particle = slot_;
+          r.position = particle_->position;
+          r.cost = particle_->pbest_cost;
+          r.evaluated = false;
+          r.state = *particle_;
+          pending_ = r;
+          send_report(r);
+          return;
+        }
+        logger("agent")->error("evaluation failed ({}); retrying in 1 s", what);
         auto t = std::make_shared<asio::steady_timer>(io_, std::chrono::seconds(1));
         t->async_wait([this, alive, t, iteration](boost::system::error_code ec) {
           if (!ec && *alive && !finished_) evaluate(iteration);
@@ -216,6 +239,7 @@ void Agent::evaluate(std::uint64_t iteration) {
 
 void Agent::finish_evaluation(std::uint64_t iteration, const pso::Point& x, Evaluation e, double seconds) {
   evaluating_ = false;
+  eval_failures_ = 0;
   if (finished_ || !particle_ || particle_->position != x) return;  // replaced meanwhile
   if (!std::isfinite(e.cost)) {
     logger("agent")->warn("backend returned a non-finite cost; counted as the worst cost");

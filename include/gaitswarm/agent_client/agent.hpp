@@ -75,6 +75,7 @@ class Agent {
   std::uint64_t seed_ = 0;
   std::optional<net::Report> pending_;  // last completed report (re-sent after a reconnect)
   bool evaluating_ = false;
+  int eval_failures_ = 0;  ///< consecutive failed attempts of the current evaluation
   bool finished_ = false;
   std::uint64_t evaluations_ = 0;
   std::unique_ptr<net::asio::thread_pool> worker_;

@@ -40,7 +40,7 @@ struct EpisodeParams {
   double prepose_time = 0.3;      ///< s: joints driven to the stance before the robot is moved
   int trials = 1;                 ///< trials averaged per evaluation (different seeds)
   int reset_attempts = 2;         ///< a reset failing this many times is an error, not a fitness
-  double reset_tolerance_xy = 0.05;    ///< m: the head must be this close to the start (x, y)
+  double reset_tolerance_xy = 0.08;    ///< m: the head must be this close to the start (x, y)
   double reset_tolerance_yaw = 0.0524; ///< rad (3 deg): torso heading tolerance
   double still_gyro = 0.0873;     ///< rad/s (5 deg/s): "standing still" gyro bound
   double max_standing_tilt = 0.1745;   ///< rad (10 deg): "standing" tilt bound after settling
