@@ -5,7 +5,7 @@
 # optimised parameters and writes a report page.
 #
 # Writes runs/quickstart/: best.json (the optimised gait parameter file), history.csv,
-# eval_default.json, eval_best.json, report/index.html.
+# eval_default.json, eval_best.json, report.html.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -29,5 +29,5 @@ for name, r in (("default", d), ("optimised", b)):
     print(f"quickstart: {name:9s} {r['trials']} trials, {r['falls']} falls, mean {r['mean_time_s']:.2f} s, {r['mean_speed_mps']:.3f} m/s")
 PY
 if "$bin" report "$out" >/dev/null 2>&1; then
-  echo "quickstart: report in $out/report/index.html"
+  echo "quickstart: report in $out/report.html"
 fi
