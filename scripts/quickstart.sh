@@ -5,7 +5,7 @@
 # optimised parameters and writes a report page.
 #
 # Writes runs/quickstart/: best.json (the optimised gait parameter file), history.csv,
-# eval_default.json, eval_best.json, report.html.
+# eval_default.json, eval_best.json, walk_telemetry.csv, report.html.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -28,6 +28,8 @@ b = json.load(open(sys.argv[1] + "/eval_best.json"))
 for name, r in (("default", d), ("optimised", b)):
     print(f"quickstart: {name:9s} {r['trials']} trials, {r['falls']} falls, mean {r['mean_time_s']:.2f} s, {r['mean_speed_mps']:.3f} m/s")
 PY
+# the optimised gait walking 5 m, with the telemetry the report plots (COM, ZMP, swing foot, path)
+"$bin" walk --params "$out/best.json" --distance 5 --telemetry "$out/walk_telemetry.csv" --json "$out/walk.json"
 if "$bin" report "$out" >/dev/null 2>&1; then
   echo "quickstart: report in $out/report.html"
 fi

@@ -10,12 +10,15 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "cli/commands.hpp"
 #include "cli/own_simulator.hpp"
@@ -40,6 +43,42 @@ struct WalkOptions {
   double start_x = -8.0, start_y = 0.0, start_yaw_deg = 0.0;
   std::string json;
   std::string physics = "fast";
+  std::string telemetry;
+};
+
+/// Writes the walk telemetry of `gaitswarm report` (docs/report.md: walk_telemetry.csv): the
+/// engine's plan-frame values mapped to the field with the pose sensed before the first step.
+class TelemetryWriter {
+ public:
+  explicit TelemetryWriter(const std::string& file) : out_(file) {
+    if (!out_) throw std::runtime_error("cannot write " + file);
+    out_ << "t,com_plan_x,com_plan_y,com_x,com_y,zmp_x,zmp_y,swing_x,swing_z,torso_x,torso_y\n";
+  }
+  void anchor(const Eigen::Vector2d& pos, double yaw) {
+    if (anchored_) return;
+    anchored_ = true;
+    origin_ = pos;
+    rot_ = Eigen::Rotation2Dd(yaw).toRotationMatrix();
+  }
+  void row(double t, const we::Telemetry& tel, const std::optional<Eigen::Vector2d>& torso) {
+    if (!anchored_) return;
+    auto w = [&](const Eigen::Vector2d& v) -> Eigen::Vector2d { return origin_ + rot_ * v; };
+    const auto nan2 = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+    const Eigen::Vector2d cp = w(tel.com_planned);
+    const Eigen::Vector2d cm = tel.com_measured ? w(*tel.com_measured) : nan2;
+    const Eigen::Vector2d zm = tel.cop_measured ? w(*tel.cop_measured) : nan2;
+    const we::Pose2& sw = tel.support == nao::Side::Left ? tel.right_foot : tel.left_foot;
+    const Eigen::Vector2d swing = w({sw.x, sw.y});
+    const Eigen::Vector2d tp = torso ? *torso : nan2;
+    out_ << t << ',' << cp.x() << ',' << cp.y() << ',' << cm.x() << ',' << cm.y() << ',' << zm.x() << ',' << zm.y()
+         << ',' << swing.x() << ',' << tel.swing_z << ',' << tp.x() << ',' << tp.y() << '\n';
+  }
+
+ private:
+  std::ofstream out_;
+  bool anchored_ = false;
+  Eigen::Vector2d origin_{0, 0};
+  Eigen::Matrix2d rot_ = Eigen::Matrix2d::Identity();
 };
 
 struct WalkResult {
@@ -90,6 +129,8 @@ int run_walk(const WalkOptions& o) {
     std::cerr << "gaitswarm walk: no monitor port (" << trainer.last_error() << "); staying in the current play mode\n";
   }
 
+  std::unique_ptr<TelemetryWriter> telemetry;
+  if (!o.telemetry.empty()) telemetry = std::make_unique<TelemetryWriter>(o.telemetry);
   we::WalkEngine engine(params);
   we::HeadingEstimator heading;
   we::SensorData sensors;
@@ -132,6 +173,12 @@ int run_walk(const WalkOptions& o) {
     if (stop_at < 0 && (res.fell || res.distance >= o.distance || res.time >= o.time)) stop_at = t;
     if (stop_at >= 0 && (res.fell || engine.phase() == we::WalkPhase::Standing || t > stop_at + 3.0)) break;
     const auto out = engine.update(sensors, req);
+    if (telemetry) {
+      // The engine's plan frame is its stance at the first cycle; the robot stands still until
+      // the walk starts, so the pose sensed then anchors the plan frame on the field.
+      if (start_pos && heading.absolute()) telemetry->anchor(*start_pos, start_yaw);
+      telemetry->row(t - settle, out.telemetry, last_pos);
+    }
     if (auto ec = send_velocities(conn, out.velocity, params.robot_type)) {
       std::cerr << "gaitswarm walk: send: " << ec.message() << "\n";
       return 1;
@@ -173,6 +220,9 @@ void add_walk(CLI::App& app, int& exit_code) {
   sub->add_option("--physics", o->physics, "physics of the own simulator (without --host): fast or exact")
       ->check(CLI::IsMember({"exact", "fast"}))
       ->capture_default_str();
+  sub->add_option("--telemetry", o->telemetry,
+                  "write planned/measured COM, ZMP, swing foot and torso path per cycle (walk_telemetry.csv "
+                  "of gaitswarm report, docs/report.md)");
   sub->callback([o, &exit_code] { exit_code = run_walk(*o); });
 }
 
