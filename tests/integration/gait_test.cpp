@@ -120,4 +120,52 @@ TEST_F(GaitRun, TrainsAGaitAndTheResultWalks) {
   EXPECT_GE(w.at("distance_m").get<double>(), 2.0);
 }
 
+TEST_F(GaitRun, LayeredStagesStartFromThePreviousOptimum) {
+  auto stage = [&](const std::string& fitness, int seed) {
+    return json{{"algorithm", "pclpso"},
+                {"objective",
+                 {{"function", "gait"},
+                  {"parameter_space", "configs/walk/parameters.json"},
+                  {"base", "configs/walk/default.json"},
+                  {"fitness", fitness},
+                  {"init_spread", 0.05}}},
+                {"max_evaluations", 4},
+                {"seed", seed},
+                {"swarm", {{"groups", 1}, {"agents_per_group", 2}, {"exchange_period", 1}}},
+                {"distributed", {{"retry_s", 30}}}};
+  };
+  std::ofstream(dir_ / "s1.json") << stage("configs/fitness/f1.json", 1).dump(2);
+  std::ofstream(dir_ / "s2.json") << stage("configs/fitness/f2.json", 2).dump(2);
+  const json layered = {{"layered",
+                         {{{"name", "straight"}, {"config", (dir_ / "s1.json").string()}},
+                          {{"name", "turn"}, {"config", (dir_ / "s2.json").string()}, {"base", "previous"}}}}};
+  std::ofstream(dir_ / "layered.json") << layered.dump(2);
+  const fs::path runp = dir_ / "run";
+  ASSERT_EQ(run("train '" + (dir_ / "layered.json").string() + "' --out '" + runp.string() + "'", "train.log"), 0)
+      << log("train.log");
+  const json summary = read(runp / "layered.json");
+  ASSERT_EQ(summary.at("stages").size(), 2u) << summary.dump(2);
+  EXPECT_EQ(summary.at("stages")[0].at("name"), "straight");
+  EXPECT_EQ(summary.at("stages")[1].at("name"), "turn");
+  const json best1 = read(runp / "straight" / "best.json");
+  const json best2 = read(runp / "turn" / "best.json");
+  EXPECT_EQ(best2.at("describe").at("base").get<std::string>(), fs::absolute(runp / "straight" / "best.json").string());
+  // particle 0 of group 0 of stage 2 starts exactly at stage 1's optimum
+  std::ifstream journal(runp / "turn" / "evaluations_g0.jsonl");
+  bool found = false;
+  for (std::string line; std::getline(journal, line);) {
+    const json e = json::parse(line, nullptr, false);
+    if (e.is_discarded() || e.value("particle", -1) != 0 || e.value("iteration", -1) != 0) continue;
+    found = true;
+    const auto names = best1.at("parameters");
+    const auto& pos = e.at("position");
+    ASSERT_EQ(pos.size(), 13u);
+    EXPECT_DOUBLE_EQ(pos[0].get<double>(), names.at("step_length").get<double>());
+  }
+  EXPECT_TRUE(found) << "no first evaluation of particle 0 in stage 2";
+  // a finished layered run resumes without training again
+  ASSERT_EQ(run("train --resume '" + runp.string() + "'", "resume.log"), 0) << log("resume.log");
+  EXPECT_NE(log("resume.log").find("finished already"), std::string::npos) << log("resume.log");
+}
+
 }  // namespace
