@@ -166,16 +166,7 @@ std::error_code Agent::on_pool(const net::Pool& p) {
     if (pso::step(*particle_, entries, backend_->box(), config_->run.clpso, w, rng)) {
       evaluate(p.iteration);
     } else {
-      pso::skip_evaluation(*particle_);
-      net::Report r;
-      r.iteration = p.iteration;
-      r.particle = slot_;
-      r.position = particle_->position;
-      r.cost = particle_->pbest_cost;
-      r.evaluated = false;
-      r.state = *particle_;
-      pending_ = r;
-      send_report(r);
+      report_skipped(p.iteration);  // outside the search box: not evaluated (boundary rule)
     }
   } catch (const std::exception& ex) {
     logger("agent")->error("particle update failed: {}", ex.what());
@@ -209,17 +200,7 @@ void Agent::evaluate(std::uint64_t iteration) {
                                  eval_failures_, what);
           eval_failures_ = 0;
           evaluating_ = false;
-          if (finished_ || !particle_) return;
-          pso::skip_evaluation(*particle_);
-          net::Report r;
-          r.iteration = iteration;
-          r.particle = slot_;
-          r.position = particle_->position;
-          r.cost = particle_->pbest_cost;
-          r.evaluated = false;
-          r.state = *particle_;
-          pending_ = r;
-          send_report(r);
+          if (!finished_ && particle_) report_skipped(iteration);
           return;
         }
         logger("agent")->error("evaluation failed ({}); retrying in 1 s", what);
@@ -256,6 +237,19 @@ void Agent::finish_evaluation(std::uint64_t iteration, const pso::Point& x, Eval
   for (auto& [k, v] : e.metrics)
     if (std::isfinite(v)) r.metrics.emplace(k, v);
   r.eval_seconds = seconds;
+  r.state = *particle_;
+  pending_ = r;
+  send_report(r);
+}
+
+void Agent::report_skipped(std::uint64_t iteration) {
+  pso::skip_evaluation(*particle_);
+  net::Report r;
+  r.iteration = iteration;
+  r.particle = slot_;
+  r.position = particle_->position;
+  r.cost = particle_->pbest_cost;
+  r.evaluated = false;
   r.state = *particle_;
   pending_ = r;
   send_report(r);

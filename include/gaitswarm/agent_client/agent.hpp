@@ -58,6 +58,8 @@ class Agent {
   void evaluate(std::uint64_t iteration);
   void finish_evaluation(std::uint64_t iteration, const pso::Point& x, Evaluation e, double seconds);
   void send_report(const net::Report& r);
+  /// Reports the current iteration as not evaluated (pbest kept).
+  void report_skipped(std::uint64_t iteration);
   void finish(int code);
 
   net::asio::io_context& io_;
