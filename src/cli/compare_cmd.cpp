@@ -48,6 +48,7 @@ extern "C" void on_compare_signal(int) { g_compare_stop = true; }
 
 struct CompareArgs {
   std::string config, out;
+  bool replot = false;
 };
 
 /// One optimisation run's record.
@@ -110,7 +111,7 @@ double to_fitness(double cost, bool gait) { return gait ? -cost : cost; }
 void write_curves(const fs::path& dir, const std::vector<RunRecord>& runs, bool gait) {
   std::ostringstream os;
   os << "algorithm,seed,evaluations,best_so_far_fitness\n";
-  os << std::setprecision(10);
+  os << std::setprecision(17);  // round-trips: the same value as best_<algorithm>.json
   for (const auto& r : runs)
     for (const auto& [e, c] : r.trace)
       if (std::isfinite(c)) os << optim::to_string(r.algorithm) << "," << r.seed << "," << e << "," << to_fitness(c, gait) << "\n";
@@ -150,7 +151,9 @@ std::vector<std::string> write_plot(const fs::path& dir, const CompareConfig& cf
       double sum = 0, mn = INFINITY, mx = -INFINITY;
       int n = 0;
       for (const auto* r : rs) {
-        if (r->trace.back().first < e) continue;  // an interrupted run ends early
+        // A finished run's best stays what it was (CLPSO's schedule may end before the budget);
+        // an interrupted run leaves the mean where it stopped.
+        if (!r->complete && r->trace.back().first < e) continue;
         if (auto v = value_at(*r, e, gait)) {
           sum += *v;
           mn = std::min(mn, *v);
@@ -176,6 +179,9 @@ std::vector<std::string> write_plot(const fs::path& dir, const CompareConfig& cf
   for (const auto& n : plotted) names += (names.empty() ? "" : " ") + n;
   std::ostringstream gp;
   gp << "set terminal pngcairo size 1000,620 font 'Sans,11'\n"
+     << "set linetype 1 lc rgb '#7b1fa2'\nset linetype 2 lc rgb '#009e73'\nset linetype 3 lc rgb '#56b4e9'\n"
+     << "set linetype 4 lc rgb '#e69f00'\nset linetype 5 lc rgb '#d55e00'\nset linetype 6 lc rgb '#0072b2'\n"
+     << "set linetype 7 lc rgb '#000000'\nset linetype 8 lc rgb '#cc79a7'\n"
      << "set output 'compare_fitness.png'\n"
      << "set title 'Best-so-far " << (gait ? "gait fitness (" + cfg.objective.value("fitness", std::string("F1")) + ")" : cfg.objective.value("function", std::string()) + " cost")
      << ", mean over " << cfg.seeds.size() << " seed(s); band = min..max'\n"
@@ -406,10 +412,47 @@ fs::path resolve_path(const std::string& path) {
 
 // ---- the experiment -------------------------------------------------------------------------
 
+/// --replot: the mean curves and the figure again from DIR/curves.csv and DIR/summary.json.
+int replot(const CompareConfig& cfg, const fs::path& dir) {
+  const bool gait = cfg.is_gait();
+  const json summary = json::parse(agent_client::read_file(dir / "summary.json"));
+  std::vector<RunRecord> runs;
+  for (const auto& r : summary.at("runs")) {
+    RunRecord rec;
+    rec.algorithm = optim::parse_algorithm(r.at("algorithm").get<std::string>());
+    rec.seed = r.at("seed").get<std::uint64_t>();
+    rec.complete = r.at("complete").get<bool>();
+    runs.push_back(rec);
+  }
+  std::ifstream in(dir / "curves.csv");
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string alg, seed, ev, fit;
+    std::getline(ss, alg, ',');
+    std::getline(ss, seed, ',');
+    std::getline(ss, ev, ',');
+    std::getline(ss, fit, ',');
+    for (auto& r : runs)
+      if (optim::to_string(r.algorithm) == alg && r.seed == std::stoull(seed)) {
+        const double f = std::stod(fit);
+        r.trace.emplace_back(std::stoll(ev), gait ? -f : f);
+      }
+  }
+  write_plot(dir, cfg, runs, gait);
+  logger("compare")->info("replotted {} runs into {}", runs.size(), (dir / "compare_fitness.png").string());
+  return 0;
+}
+
 int run_compare(const CompareArgs& a) {
   auto log = logger("compare");
   const CompareConfig cfg = load_compare_config(a.config);
   const bool gait = cfg.is_gait();
+  if (a.replot) {
+    if (a.out.empty()) throw ConfigError("compare --replot needs --out DIR (a finished comparison)");
+    return replot(cfg, a.out);
+  }
   fs::path dir;
   if (a.out.empty()) {
     char stamp[32];
@@ -587,6 +630,7 @@ void add_compare(CLI::App& app, int& exit_code) {
       "compare", "compare optimisers on one objective (Figure 8, Tables 2-3 of the paper): curves, best walks, test protocols");
   sub->add_option("config", a->config, "compare config (configs/compare.json)")->required();
   sub->add_option("--out", a->out, "output directory (default runs/<date>-compare)");
+  sub->add_flag("--replot", a->replot, "only redraw DIR's mean curves and figure from its curves.csv and summary.json");
   sub->footer("Exit status: 0 done, 1 error, 2 configuration error, 130 interrupted (results so far written).");
   sub->callback([a, &exit_code] { exit_code = run_compare(*a); });
 }

@@ -111,23 +111,36 @@ TEST_F(CompareRun, TinyGaitComparisonWritesCurvesBestWalksAndTables) {
       EXPECT_GT(pts[i].evaluations, pts[i - 1].evaluations) << alg;
       EXPECT_GE(pts[i].fitness, pts[i - 1].fitness) << alg;
     }
-    EXPECT_EQ(pts.back().evaluations, 20) << alg;
+    // CMA-ES evaluates every point it asks for; (P)CLPSO skips particles outside the box (the
+    // boundary rule) and ends with its inertia schedule, so it may count fewer.
+    if (alg == "cmaes") {
+      EXPECT_EQ(pts.back().evaluations, 20) << alg;
+    }
+    EXPECT_LE(pts.back().evaluations, 20) << alg;
+    EXPECT_GE(pts.back().evaluations, 10) << alg;
 
     const json best = read(out / ("best_" + alg + ".json"));
     ASSERT_FALSE(best.is_discarded()) << alg;
     EXPECT_EQ(best.at("algorithm"), alg);
-    EXPECT_EQ(best.at("evaluations").get<int>(), 20);
+    EXPECT_EQ(best.at("evaluations").get<long>(), pts.back().evaluations) << alg;
     EXPECT_EQ(best.at("parameters").size(), 13u);
-    EXPECT_DOUBLE_EQ(best.at("fitness").get<double>(), pts.back().fitness) << alg;
-    EXPECT_GT(best.at("fitness").get<double>(), 0.5) << "walks near the defaults cover metres in 10 s";
+    EXPECT_NEAR(best.at("fitness").get<double>(), pts.back().fitness, 1e-9) << alg;
+    EXPECT_TRUE(std::isfinite(best.at("fitness").get<double>())) << alg;
+    // PCLPSO's particles start within 5 % of the default walk, which covers metres in 10 s;
+    // CMA-ES samples with sigma = 0.3 of each range and may not have found a walk yet.
+    if (alg == "pclpso") {
+      EXPECT_GT(best.at("fitness").get<double>(), 0.5);
+    }
   }
   const json summary = read(out / "summary.json");
   ASSERT_FALSE(summary.is_discarded());
   EXPECT_FALSE(summary.at("interrupted").get<bool>());
   ASSERT_EQ(summary.at("runs").size(), 2u);
   for (const auto& r : summary.at("runs")) {
-    EXPECT_EQ(r.at("evaluations").get<int>(), 20);
+    // the evaluations counted by the run equal the points the curve and best file account for
+    EXPECT_EQ(r.at("evaluations").get<long>(), by_alg.at(r.at("algorithm").get<std::string>()).back().evaluations);
     EXPECT_TRUE(r.at("complete").get<bool>());
+    EXPECT_EQ(r.at("failed_evaluations").get<int>(), 0) << "walks near the defaults reset fine";
   }
   const json& straight = summary.at("protocols").at("pclpso").at("straight");
   EXPECT_EQ(straight.at("trials").get<int>(), 2) << straight.dump(2);
@@ -163,7 +176,11 @@ TEST_F(CompareRun, SphereBestIsNearZero) {
   ASSERT_EQ(by_run.size(), 8u);
   for (const auto& [run_name, pts] : by_run) {
     for (std::size_t i = 1; i < pts.size(); ++i) EXPECT_LE(pts[i].fitness, pts[i - 1].fitness) << run_name;
-    EXPECT_EQ(pts.back().evaluations, 6000) << run_name;
+    if (run_name.rfind("cmaes", 0) == 0) {
+      EXPECT_EQ(pts.back().evaluations, 6000) << run_name;
+    }
+    EXPECT_LE(pts.back().evaluations, 6000) << run_name;
+    EXPECT_GT(pts.back().evaluations, 5000) << run_name;
     EXPECT_GE(pts.back().fitness, 0.0);
     EXPECT_LT(pts.back().fitness, 1e-2) << run_name;  // from ~1e4 at the start ([-100, 100]^5)
   }
@@ -224,7 +241,9 @@ TEST_F(CompareRun, InterruptWritesWhatIsDone) {
   ASSERT_TRUE(WIFEXITED(status)) << text(dir_ / "compare.log");
   const json summary = read(out / "summary.json");
   ASSERT_FALSE(summary.is_discarded()) << text(dir_ / "compare.log");
-  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the runs finished before the signal";
+  if (WEXITSTATUS(status) == 0) {
+    GTEST_SKIP() << "the runs finished before the signal";
+  }
   EXPECT_EQ(WEXITSTATUS(status), 130) << text(dir_ / "compare.log");
   EXPECT_TRUE(summary.at("interrupted").get<bool>());
   EXPECT_GE(summary.at("runs").size(), 1u);
