@@ -104,16 +104,8 @@ class NaoEpisodeBackend final : public FitnessBackend {
  private:
   static fitness::RunnerOptions runner_options(const TrainConfig& config, const SimulatorEndpoint& sim,
                                                const walk_engine::WalkParameters& base) {
-    fitness::RunnerOptions ro;
-    ro.fitness = fitness::load_fitness_config(resolve_config_path(config.run.objective.fitness));
-    ro.agent.host = ro.trainer.host = sim.host;
-    ro.agent.port = static_cast<std::uint16_t>(sim.port);
-    ro.trainer.port = static_cast<std::uint16_t>(sim.monitor_port);
-    ro.agent.robot_type = base.robot_type;
-    ro.agent.team_name = "gaitswarm";
-    ro.agent.sync_mode = true;
-    ro.agent.read_timeout = std::chrono::milliseconds(static_cast<long>(ro.fitness.episode.frame_timeout * 1000));
-    return ro;
+    return fitness::make_runner_options(fitness::load_fitness_config(resolve_config_path(config.run.objective.fitness)),
+                                        base.robot_type, sim.host, sim.port, sim.monitor_port);
   }
 
   std::vector<walk_engine::ParameterSpec> table_;

@@ -135,16 +135,7 @@ std::vector<double> ParallelEvaluator::evaluate(std::span<const optim::Point> ba
 namespace {
 
 fitness::RunnerOptions runner_options(const fitness::FitnessConfig& fc, int robot_type, const OwnSimulator& sim) {
-  fitness::RunnerOptions ro;
-  ro.fitness = fc;
-  ro.agent.robot_type = robot_type;
-  ro.agent.team_name = "gaitswarm";
-  ro.agent.sync_mode = true;
-  ro.agent.read_timeout = std::chrono::milliseconds(static_cast<long>(fc.episode.frame_timeout * 1000));
-  ro.agent.host = ro.trainer.host = "127.0.0.1";
-  ro.agent.port = static_cast<std::uint16_t>(sim.agent_port());
-  ro.trainer.port = static_cast<std::uint16_t>(sim.monitor_port());
-  return ro;
+  return fitness::make_runner_options(fc, robot_type, "127.0.0.1", sim.agent_port(), sim.monitor_port());
 }
 
 }  // namespace

@@ -118,24 +118,16 @@ int run_eval(const EvalOptions& o) {
   pp.turn_distance = o.distance;
 
   std::unique_ptr<OwnSimulator> sim;
-  fitness::RunnerOptions ro;
-  ro.fitness = fc;
-  ro.agent.robot_type = walk.robot_type;
-  ro.agent.team_name = "gaitswarm";
-  ro.agent.sync_mode = true;
-  ro.agent.read_timeout = std::chrono::milliseconds(static_cast<long>(fc.episode.frame_timeout * 1000));
+  std::string host = o.host;
+  int agent_port = o.port, monitor_port = o.monitor_port;
   if (o.host.empty()) {
     sim = std::make_unique<OwnSimulator>(o.physics);
-    const int agent_port = sim->agent_port(), monitor_port = sim->monitor_port();
-    ro.agent.host = ro.trainer.host = "127.0.0.1";
-    ro.agent.port = static_cast<std::uint16_t>(agent_port);
-    ro.trainer.port = static_cast<std::uint16_t>(monitor_port);
+    host = "127.0.0.1";
+    agent_port = sim->agent_port();
+    monitor_port = sim->monitor_port();
     log->info("started gaitswarm sim on agent port {}, monitor port {}", agent_port, monitor_port);
-  } else {
-    ro.agent.host = ro.trainer.host = o.host;
-    ro.agent.port = static_cast<std::uint16_t>(o.port);
-    ro.trainer.port = static_cast<std::uint16_t>(o.monitor_port);
   }
+  const fitness::RunnerOptions ro = fitness::make_runner_options(fc, walk.robot_type, host, agent_port, monitor_port);
   fitness::EpisodeRunner runner(ro);
   if (auto err = runner.connect()) {
     std::cerr << "gaitswarm eval: cannot connect: " << err->message << "\n";

@@ -114,6 +114,20 @@ struct EpisodeRunner::State {
   bool cycle(const walk_engine::WalkRequest& request) { return receive() && act(request).has_value(); }
 };
 
+RunnerOptions make_runner_options(const FitnessConfig& fitness, int robot_type, const std::string& host,
+                                  int agent_port, int monitor_port) {
+  RunnerOptions ro;
+  ro.fitness = fitness;
+  ro.agent.robot_type = robot_type;
+  ro.agent.team_name = "gaitswarm";
+  ro.agent.sync_mode = true;
+  ro.agent.read_timeout = std::chrono::milliseconds(static_cast<long>(fitness.episode.frame_timeout * 1000));
+  ro.agent.host = ro.trainer.host = host;
+  ro.agent.port = static_cast<std::uint16_t>(agent_port);
+  ro.trainer.port = static_cast<std::uint16_t>(monitor_port);
+  return ro;
+}
+
 EpisodeRunner::EpisodeRunner(RunnerOptions options)
     : opt_(std::move(options)), agent_(opt_.agent), trainer_(opt_.trainer) {}
 

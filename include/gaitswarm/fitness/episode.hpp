@@ -89,6 +89,11 @@ struct RunnerOptions {
   FitnessConfig fitness;
 };
 
+/// The options every client uses: `fitness`, one NAO of `robot_type` as team "gaitswarm" in sync
+/// mode at host:agent_port, trainer at host:monitor_port, read deadline episode.frame_timeout.
+RunnerOptions make_runner_options(const FitnessConfig& fitness, int robot_type, const std::string& host,
+                                  int agent_port, int monitor_port);
+
 /// Runs episodes on one connected NAO. Not thread-safe.
 class EpisodeRunner {
  public:
