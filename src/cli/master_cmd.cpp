@@ -10,7 +10,7 @@ namespace gaitswarm::cli {
 
 namespace {
 struct MasterArgs {
-  std::string config, listen = "127.0.0.1:7700", out = ".", port_file, token_file;
+  std::string config, listen = "127.0.0.1:7700", out = ".", port_file, token_file, status;
   bool resume = false;
 };
 }  // namespace
@@ -24,6 +24,9 @@ void add_master(CLI::App& app, int& exit_code) {
   sub->add_flag("--resume", a->resume, "continue from OUT/master.json if it exists");
   sub->add_option("--port-file", a->port_file, "write the bound port to this file");
   sub->add_option("--token-file", a->token_file, "shared secret file (else $GAITSWARM_TOKEN)");
+  sub->add_option("--status", a->status,
+                  "serve the status page (HTML at /, JSON at /status.json) on IP:PORT, e.g. 127.0.0.1:8080 "
+                  "(port 0 = any, written to OUT/status.port)");
   sub->callback([a, &exit_code] {
     master::MasterOptions o;
     o.config = agent_client::load_train_config(a->config);
@@ -31,6 +34,7 @@ void add_master(CLI::App& app, int& exit_code) {
     o.out_dir = a->out;
     o.resume = a->resume;
     o.port_file = a->port_file;
+    if (!a->status.empty()) o.status_listen = listen_endpoint(a->status, "--status");
     try {
       std::shared_ptr<agent_client::FitnessBackend> backend = agent_client::make_backend(o.config);
       o.parameter_names = backend->parameter_names();

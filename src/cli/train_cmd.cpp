@@ -21,6 +21,7 @@
 #include <boost/asio/ip/tcp.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/daemon_common.hpp"
 #include "agent_client/nao_backend.hpp"
 #include "gaitswarm/agent_client/fitness_backend.hpp"
 #include "gaitswarm/agent_client/run_files.hpp"
@@ -156,7 +157,7 @@ std::string fmt_duration(double s) {
 }
 
 struct TrainArgs {
-  std::string config, out, resume, token_file;
+  std::string config, out, resume, token_file, status;
   int max_restarts = 50;
 };
 
@@ -202,6 +203,10 @@ int run_train(const TrainArgs& a) {
   master.name = "master";
   master.args = {"master", "--config", (dir / "config.json").string(), "--out", dir.string(),
                  "--port-file", (dir / "master.port").string()};
+  if (!a.status.empty()) {
+    fs::remove(dir / "status.port");
+    master.args.insert(master.args.end(), {"--status", a.status});
+  }
   std::vector<Proc> swaps(static_cast<std::size_t>(groups));
   std::vector<Proc> agents(static_cast<std::size_t>(groups * k));
   // Gait runs: one simulator per agent (sync mode steps only when every agent of a server has
@@ -248,6 +253,15 @@ int run_train(const TrainArgs& a) {
     master.listen = "127.0.0.1:0";
     sup.spawn(master, resume);
     master.listen = sup.wait_port(dir / "master.port", master, 30);
+    if (!a.status.empty()) {
+      // A restarted master serves the page on the port it got the first time.
+      const std::string bound = sup.wait_port(dir / "status.port", master, 30);
+      const auto host = bound.substr(0, bound.rfind(':'));
+      const auto port = bound.substr(bound.rfind(':') + 1);
+      const auto wanted = a.status.substr(0, a.status.rfind(':'));
+      master.args.back() = wanted + ":" + port;
+      log->info("status page: http://{}:{}/", wanted == "0.0.0.0" ? host : wanted, port);
+    }
     for (int g = 0; g < groups; ++g) {
       auto& s = swaps[static_cast<std::size_t>(g)];
       const fs::path pf = dir / ("swap_g" + std::to_string(g) + ".port");
@@ -480,7 +494,11 @@ void add_train(CLI::App& app, int& exit_code) {
   sub->add_option("--resume", a->resume, "continue the run in this directory after a crash or Ctrl-C");
   sub->add_option("--token-file", a->token_file, "shared secret (default: $GAITSWARM_TOKEN, else a new RUN/token)");
   sub->add_option("--max-restarts", a->max_restarts, "restarts allowed per process")->capture_default_str();
+  sub->add_option("--status", a->status,
+                  "master serves a status page on IP:PORT (HTML at /, JSON at /status.json); e.g. 127.0.0.1:8080, "
+                  "0.0.0.0:8080 for other machines");
   sub->callback([a, &exit_code] {
+    if (!a->status.empty()) listen_endpoint(a->status, "--status");  // a config error before anything starts
     const bool layered = a->resume.empty() ? is_layered(a->config) : fs::exists(fs::path(a->resume) / "layered_config.json");
     exit_code = layered ? run_layered(*a) : run_train(*a);
   });

@@ -33,6 +33,7 @@ Master::Master(asio::io_context& io, MasterOptions options, net::Token token)
   const auto g = static_cast<std::size_t>(opt_.config.groups());
   swaps_.assign(g, nullptr);
   group_evals_.assign(g, 0);
+  group_lbest_cost_.assign(g, pso::kUnevaluated);
   run_id_ = "run-" + utc_stamp("%Y%m%dT%H%M%SZ") + "-" + net::to_hex(net::random_bytes(3));
 }
 
@@ -47,7 +48,14 @@ void Master::start(std::function<void(int)> on_finished) {
   std::filesystem::create_directories(opt_.out_dir);
   if (opt_.resume && std::filesystem::exists(opt_.out_dir / "master.json")) load_checkpoint();
   started_at_ = Clock::now();
+  evaluations_at_start_ = evaluations();
   exchange_log_ = std::make_unique<agent_client::Journal>(opt_.out_dir / "exchanges.jsonl");
+  if (opt_.status_listen) {
+    status_ = std::make_unique<StatusServer>(io_.get_executor(), *opt_.status_listen, [this] { return status(); });
+    agent_client::atomic_write_file(opt_.out_dir / "status.port", std::to_string(status_->port()) + "\n");
+    log()->info("status page at http://{}:{}/ (JSON at /status.json)", opt_.status_listen->address().to_string(),
+                status_->port());
+  }
   auto alive = alive_;
   listener_ = std::make_unique<net::Listener>(
       io_.get_executor(), opt_.listen, token_, run_id_, opt_.session, [this, alive](std::shared_ptr<net::Session> s) {
@@ -143,6 +151,7 @@ std::error_code Master::on_swap_message(const std::shared_ptr<net::Session>& s, 
   if (lbests_.empty()) first_lbest_at_ = Clock::now();
   lbests_[g] = l;
   group_evals_[static_cast<std::size_t>(g)] = l.evaluations;
+  group_lbest_cost_[static_cast<std::size_t>(g)] = l.best.cost;
   if (lbests_.size() == swaps_.size()) complete_exchange();
   return {};
 }
@@ -166,6 +175,7 @@ void Master::complete_exchange() {
     best_ = gbest;
     best_exchange_ = exchange_;
   }
+  curve_.emplace_back(evaluations(), best_.cost);
   net::Gbest msg{exchange_, source, {gbest.position, gbest.cost, gbest.origin}};
   gbests_.push_back(msg);
   lbests_.clear();
@@ -211,6 +221,7 @@ void Master::request_stop(const std::string& reason) {
 void Master::finish() {
   finished_ = true;
   timer_.cancel();
+  if (status_) status_->close();
   if (listener_) listener_->close();
   for (auto& s : pending_) s->close();
   if (on_finished_) on_finished_(0);
@@ -244,6 +255,15 @@ void Master::load_checkpoint() {
   best_exchange_ = j.at("best_exchange").get<std::uint64_t>();
   elapsed_before_ = j.at("elapsed_s").get<double>();
   started_ = true;  // groups get their parameters as soon as they (re)join
+  // The status curve from the exchange log (best so far at each logged exchange).
+  double best_so_far = pso::kUnevaluated;
+  if (std::filesystem::exists(opt_.out_dir / "exchanges.jsonl")) {
+    for (const auto& line : agent_client::Journal::read(opt_.out_dir / "exchanges.jsonl")) {
+      if (!line.contains("evaluations") || !line.contains("gbest_cost") || !line["gbest_cost"].is_number()) continue;
+      best_so_far = std::min(best_so_far, line["gbest_cost"].get<double>());
+      curve_.emplace_back(line["evaluations"].get<std::uint64_t>(), best_so_far);
+    }
+  }
   log()->info("resumed run {} after exchange {} ({} evaluations)", run_id_, exchange_, evaluations());
 }
 

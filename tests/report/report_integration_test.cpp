@@ -17,6 +17,8 @@
 #include <sstream>
 #include <thread>
 
+#include "../support/browser.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -24,51 +26,9 @@ using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// Runs argv with stdout/stderr to files, in its own process group; returns the exit status,
-/// or -1 after killing the group when `timeout` passes first.
-int run(const std::vector<std::string>& argv, const fs::path& out, const fs::path& err, std::chrono::seconds timeout) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    ::unsetenv("GAITSWARM_TOKEN");
-    if (!std::freopen(out.c_str(), "w", stdout) || !std::freopen(err.c_str(), "w", stderr)) ::_exit(126);
-    std::vector<char*> a;
-    for (const auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
-    a.push_back(nullptr);
-    ::execvp(a[0], a.data());
-    ::_exit(127);
-  }
-  const auto deadline = Clock::now() + timeout;
-  int status = 0;
-  while (Clock::now() < deadline) {
-    if (::waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::this_thread::sleep_for(20ms);  // no event to wait on for a child's exit with a deadline
-  }
-  ::kill(-pid, SIGINT);
-  std::this_thread::sleep_for(2s);
-  ::kill(-pid, SIGKILL);
-  ::waitpid(pid, &status, 0);
-  return -1;
-}
-
-/// Chromium for rendering: $GAITSWARM_CHROMIUM, else chromium / chromium-browser in PATH.
-std::string find_chromium() {
-  if (const char* env = std::getenv("GAITSWARM_CHROMIUM"); env && *env) return env;
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path ? path : "");
-  std::string d;
-  while (std::getline(dirs, d, ':'))
-    for (const char* name : {"chromium", "chromium-browser"})
-      if (!d.empty() && ::access((fs::path(d) / name).c_str(), X_OK) == 0) return (fs::path(d) / name).string();
-  return {};
-}
+using gaitswarm::test::find_chromium;
+using gaitswarm::test::run;
+using gaitswarm::test::slurp;
 
 std::string attr(const std::string& dom, const std::string& name) {
   std::smatch m;
@@ -130,9 +90,9 @@ class ReportRun : public ::testing::Test {
       return {};
     }
     const fs::path dom = html.parent_path() / "dom.html";
-    const int st = run({chromium, "--headless", "--no-sandbox", "--disable-gpu", "--user-data-dir=" + (*dir_ / "chrome").string(),
-                        "--virtual-time-budget=10000", "--dump-dom", "file://" + fs::absolute(html).string()},
-                       dom, *dir_ / "chromium.err", 120s);
+    auto argv = gaitswarm::test::chromium_headless(chromium, *dir_ / "chrome");
+    argv.insert(argv.end(), {"--virtual-time-budget=10000", "--dump-dom", "file://" + fs::absolute(html).string()});
+    const int st = run(argv, dom, *dir_ / "chromium.err", 120s);
     EXPECT_EQ(st, 0) << slurp(*dir_ / "chromium.err");
     return slurp(dom);
   }

@@ -20,6 +20,7 @@
 
 #include "gaitswarm/agent_client/run_files.hpp"
 #include "gaitswarm/agent_client/train_config.hpp"
+#include "gaitswarm/master/status_server.hpp"
 #include "gaitswarm/net/session.hpp"
 #include "gaitswarm/pso/types.hpp"
 
@@ -31,6 +32,8 @@ struct MasterOptions {
   std::filesystem::path out_dir = ".";
   bool resume = false;               ///< continue from out_dir/master.json if present
   std::filesystem::path port_file;   ///< if set, the bound port is written here
+  /// If set, the status page (StatusServer) listens here; its port goes to out_dir/status.port.
+  std::optional<net::tcp::endpoint> status_listen;
   net::SessionOptions session;
   std::vector<std::string> parameter_names;  ///< for best.json; default x0..x(D-1)
   /// Extra best.json content for a position (the backend's describe(): units, robot type...);
@@ -59,6 +62,13 @@ class Master {
   /// Wall time of the last completed exchange (for benchmarks): from the first lbest of the
   /// exchange to the gbest broadcast, and from the previous broadcast to this one.
   std::chrono::duration<double> last_collect_time() const { return last_collect_; }
+  /// What the status page shows: run id, state, evaluations (done, budget, per second, ETA),
+  /// best fitness (the user's sign: maximised for gaits), per group (connected, address,
+  /// configured agents, evaluations, last lbest) and the best-so-far curve, one point per
+  /// exchange as [evaluations, best fitness] (at most ~1000 points, evenly thinned).
+  nlohmann::json status() const;
+  /// Port of the status page, 0 when it is off.
+  std::uint16_t status_port() const { return status_ ? status_->port() : 0; }
 
  private:
   void on_swap_ready(const std::shared_ptr<net::Session>& s);
@@ -95,6 +105,10 @@ class Master {
   std::unique_ptr<agent_client::Journal> exchange_log_;
   std::optional<std::string> stopping_;
   bool finished_ = false;
+  std::vector<double> group_lbest_cost_;                        // last lbest per group (status)
+  std::vector<std::pair<std::uint64_t, double>> curve_;          // [evaluations, best cost] per exchange
+  std::uint64_t evaluations_at_start_ = 0;                       // for the rate of this process
+  std::unique_ptr<StatusServer> status_;
   std::shared_ptr<bool> alive_;
   std::function<void(int)> on_finished_;
 };
