@@ -1,5 +1,7 @@
 #include "gaitswarm/sim/monitor.hpp"
 
+#include "monitor_scene.hpp"
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -12,16 +14,6 @@ constexpr std::string_view kEnvironment =
     "(GoalHeight 0.8)(BorderSize 0)(FreeKickDistance 2)(WaitBeforeKickOff 30)(AgentRadius 0.4)"
     "(BallRadius 0.042)(BallMass 0.026)(RuleGoalPauseTime 3)(RuleKickInPauseTime 1)"
     "(RuleHalfTime 300)(PassModeMinOppBallDist 1)(PassModeDuration 4)";
-
-constexpr std::string_view kLightsFull =
-    "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 -10 10 10 1)(nd Light (setDiffuse 1 1 1 1) "
-    "(setAmbient 0.8 0.8 0.8 1) (setSpecular 0.1 0.1 0.1 1)))"
-    "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 10 -10 10 1)(nd Light (setDiffuse 1 1 1 1) "
-    "(setAmbient 0 0 0 1) (setSpecular 0.1 0.1 0.1 1)))"
-    "(nd TRF (SLT -1 -8.74228e-08 -3.82137e-15 0 0 -4.37114e-08 1 0 -8.74228e-08 1 4.37114e-08 "
-    "-0 0 0 0 1)(nd StaticMesh (setVisible 1) (load models/naosoccerfield.obj) (sSc 2.5 1 2.5)"
-    "(resetMaterials None_rcs-naofield.png)))";
-constexpr std::string_view kLightsDelta = "(nd(nd))(nd(nd))(nd(nd StaticMesh))";
 
 void append_num(std::string& out, double v) {
   char buf[32];
@@ -43,25 +35,72 @@ std::array<double, 16> slt(const Eigen::Isometry3d& pose) {
   return m;
 }
 
-struct Shape {
-  std::string_view load;
-  double sx, sy, sz;
+// How rcssserver3d draws each NAO body (fixtures monitor/00_full_state.sexp): a mesh of the
+// league's model set (RoboViz and rcssmonitor3d ship them), under a fixed mesh rotation for the
+// torso and the head, or a small primitive (SMN) for the joint bodies. "{T}" is the robot type,
+// "{U}" the uniform number, "{S}" the team material (matLeft / matRight).
+enum class Look { MeshRotated, Mesh, Primitive };
+struct PartLook {
+  std::string_view name;
+  Look look;
+  std::string_view load;       // model path or primitive with its arguments
+  double scale;                // uniform sSc of meshes and spheres
+  std::string_view materials;  // resetMaterials (meshes) or sMat (primitives)
 };
-// Primitive and size per robot body (spec 5.1 collision shapes, small spheres for the rest).
-Shape shape_for(std::string_view name) {
-  auto tail = [&](std::string_view s) {
-    return name.size() >= s.size() && name.substr(name.size() - s.size()) == s;
-  };
-  if (name == "torso") return {"StdUnitBox", 0.1, 0.1, 0.18};
-  if (name == "head") return {"StdUnitSphere", 0.065, 0.065, 0.065};
-  if (name == "neck") return {"StdUnitCylinder", 0.015, 0.015, 0.08};
-  if (tail("upperarm")) return {"StdUnitBox", 0.07, 0.08, 0.06};
-  if (tail("lowerarm")) return {"StdUnitBox", 0.05, 0.11, 0.05};
-  if (tail("thigh")) return {"StdUnitBox", 0.07, 0.07, 0.14};
-  if (tail("shank")) return {"StdUnitBox", 0.08, 0.07, 0.11};
-  if (tail("foot")) return {"StdUnitBox", 0.08, 0.16, 0.02};
-  if (tail("toe")) return {"StdUnitBox", 0.08, 0.035, 0.01};
-  return {"StdUnitSphere", 0.01, 0.01, 0.01};
+constexpr std::array<PartLook, 23> kNaoLooks{{
+    {"torso", Look::MeshRotated, "models/naobody{T}.obj", 0.1, "matNum{U} {S} matType{T} naowhite"},
+    {"neck", Look::Primitive, "StdCapsule 0.015 0.08", 1.0, "matDarkGrey"},
+    {"head", Look::MeshRotated, "models/naohead.obj", 0.1, "{S} naoblack naogrey naowhite"},
+    {"rshoulder", Look::Primitive, "StdUnitSphere", 0.01, "matYellow"},
+    {"rupperarm", Look::Mesh, "models/rupperarm{T}.obj", 0.07, "{S} matType{T} naowhite"},
+    {"relbow", Look::Primitive, "StdUnitSphere", 0.01, "matYellow"},
+    {"rlowerarm", Look::Mesh, "models/rlowerarm.obj", 0.05, "{S} naowhite"},
+    {"lshoulder", Look::Primitive, "StdUnitSphere", 0.01, "matYellow"},
+    {"lupperarm", Look::Mesh, "models/lupperarm{T}.obj", 0.07, "{S} matType{T} naowhite"},
+    {"lelbow", Look::Primitive, "StdUnitSphere", 0.01, "matYellow"},
+    {"llowerarm", Look::Mesh, "models/llowerarm.obj", 0.05, "{S} naowhite"},
+    {"rhip1", Look::Primitive, "StdUnitSphere", 0.01, "matYellow"},
+    {"rhip2", Look::Primitive, "StdUnitSphere", 0.01, "matYellow"},
+    {"rthigh", Look::Mesh, "models/rthigh.obj", 0.07, "matNum{U} {S} naowhite"},
+    {"rshank", Look::Mesh, "models/rshank{T}.obj", 0.08, "{S} matType{T} naowhite"},
+    {"rankle", Look::Primitive, "StdUnitSphere", 0.01, "matRed"},
+    {"rfoot", Look::Mesh, "models/rfoot.obj", 0.08, "{S} naowhite"},
+    {"lhip1", Look::Primitive, "StdUnitSphere", 0.01, "matYellow"},
+    {"lhip2", Look::Primitive, "StdUnitSphere", 0.01, "matYellow"},
+    {"lthigh", Look::Mesh, "models/lthigh.obj", 0.07, "{S} naowhite"},
+    {"lshank", Look::Mesh, "models/lshank{T}.obj", 0.08, "{S} matType{T} naowhite"},
+    {"lankle", Look::Primitive, "StdUnitSphere", 0.01, "matRed"},
+    {"lfoot", Look::Mesh, "models/lfoot.obj", 0.08, "{S} naowhite"},
+}};
+// The toes of robot type 4 (not in the recording): a flat box.
+constexpr PartLook kToeLook{"toe", Look::Primitive, "StdUnitBox", 1.0, "naowhite"};
+
+constexpr std::string_view kMeshRotation =
+    "(SLT -1 3.82137e-15 8.74228e-08 -0 8.74228e-08 4.37114e-08 1 0 0 1 -4.37114e-08 0 0 0 0 1)";
+constexpr std::string_view kIdentity = "(SLT 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1)";
+
+const PartLook& look_of(std::string_view name) {
+  for (const auto& l : kNaoLooks)
+    if (l.name == name) return l;
+  return kToeLook;
+}
+
+std::string expand(std::string_view text, const MonitorRobot& robot) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '{' && i + 2 < text.size() && text[i + 2] == '}') {
+      switch (text[i + 1]) {
+        case 'T': out += std::to_string(robot.type); break;
+        case 'U': out += std::to_string(robot.unum); break;
+        case 'S': out += robot.side == Side::Right ? "matRight" : "matLeft"; break;
+        default: out.append(text.substr(i, 3));
+      }
+      i += 2;
+    } else {
+      out += text[i];
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -127,33 +166,79 @@ void MonitorWriter::transform_node(const Eigen::Isometry3d& pose, bool full, std
 void MonitorWriter::scene(const Eigen::Vector3d& ball, std::span<const MonitorRobot> robots,
                           bool full, bool update_baseline, std::string& out) {
   out += '(';
-  out += full ? kLightsFull : kLightsDelta;
+  // The first delta after a full state repeats every node's visibility (as the server does).
+  const bool first_delta = !full && first_delta_;
+  const std::string_view visible = first_delta ? " (setVisible 1)" : "";
+  out += full ? detail::kStaticSceneFull : first_delta ? detail::kStaticSceneFirstDelta : detail::kStaticSceneDelta;
   std::size_t slot = 0;
   transform_node(Eigen::Isometry3d(Eigen::Translation3d(ball)), full, slot++, update_baseline, out);
   out += full ? "(nd StaticMesh (setVisible 1) (load models/soccerball.obj) (sSc 0.042 0.042 "
                 "0.042)(resetMaterials soccerball_rcs-soccerball.png)))"
-              : "(nd StaticMesh))";
+              : first_delta ? "(nd StaticMesh (setVisible 1)))" : "(nd StaticMesh))";
   for (const auto& robot : robots) {
-    const std::string_view mat = robot.side == Side::Right ? "matRight" : "matLeft";
-    for (const auto& part : robot.parts) {
-      transform_node(part.pose, full, slot++, update_baseline, out);
-      if (full) {
-        const Shape s = shape_for(part.name);
-        out += "(nd SMN (setVisible 1) (load ";
-        out += s.load;
-        out += ") (sSc ";
-        append_num(out, s.sx); out += ' ';
-        append_num(out, s.sy); out += ' ';
-        append_num(out, s.sz);
-        out += ") (sMat ";
-        out += mat;
-        out += ")))";
-      } else {
-        out += "(nd SMN))";
+    out += full ? "(nd TRF " : "(nd";  // the robot's group node (identity, never moves)
+    if (full) out += kIdentity;
+    // Bodies in the server's order (kNaoLooks), then any the recording does not have (toes).
+    std::vector<const BodyPose*> ordered;
+    for (const auto& l : kNaoLooks)
+      for (const auto& part : robot.parts)
+        if (part.name == l.name) ordered.push_back(&part);
+    for (const auto& part : robot.parts)
+      if (&look_of(part.name) == &kToeLook) ordered.push_back(&part);
+    for (const BodyPose* part : ordered) {
+      const PartLook& l = look_of(part->name);
+      transform_node(part->pose, full, slot++, update_baseline, out);
+      if (!full) {
+        const std::string_view node = l.look == Look::Primitive ? "SMN" : "StaticMesh";
+        if (l.look == Look::MeshRotated) out += "(nd";
+        out += "(nd ";
+        out += node;
+        out += visible;
+        out += ')';
+        if (l.look == Look::MeshRotated) out += ')';
+        if (l.name == "torso") out += first_delta ? "(nd(nd SMN (setVisible 0)))" : "(nd(nd SMN))";
+        out += ')';
+        continue;
       }
+      if (l.look == Look::Primitive) {
+        out += "(nd SMN (setVisible 1) (load ";
+        out += l.load;
+        out += ") (sSc ";
+        if (&l == &kToeLook) {
+          out += "0.08 0.03 0.01";
+        } else if (l.name == "neck") {
+          out += "1 1 1";
+        } else {
+          append_num(out, l.scale); out += ' '; append_num(out, l.scale); out += ' '; append_num(out, l.scale);
+        }
+        out += ") (sMat ";
+        out += expand(l.materials, robot);
+        out += "))";
+      } else {
+        if (l.look == Look::MeshRotated) {
+          out += "(nd TRF ";
+          out += kMeshRotation;
+        }
+        out += "(nd StaticMesh (setVisible 1) (load ";
+        out += expand(l.load, robot);
+        out += ") (sSc ";
+        append_num(out, l.scale); out += ' '; append_num(out, l.scale); out += ' '; append_num(out, l.scale);
+        out += ")(resetMaterials ";
+        out += expand(l.materials, robot);
+        out += "))";
+        if (l.look == Look::MeshRotated) out += ')';
+      }
+      if (l.name == "torso") {
+        out += "(nd TRF ";
+        out += kIdentity;
+        out += "(nd SMN (setVisible 0) (setTransparent) (load StdUnitCylinder 1 1) (sSc 0.2 0.2 0.02) (sMat matSelect)))";
+      }
+      out += ')';
     }
+    out += ')';
   }
   out += ')';
+  if (update_baseline) first_delta_ = full;
 }
 
 void MonitorWriter::write(const GameState& game, const Eigen::Vector3d& ball,

@@ -121,7 +121,7 @@ void Simulation::Impl::build_monitor() {
   std::size_t i = 0;
   for (const auto& a : agents) {
     if (!a->alive || a->robot < 0) continue;
-    robots.push_back({a->id, a->side, poses[i++]});
+    robots.push_back({a->id, a->side, poses[i++], a->unum, a->robot_type});
   }
   monitor.write(game, ball, robots, request_full, monitor_text);
   request_full = false;
@@ -141,7 +141,7 @@ std::string Simulation::monitor_full_state() {
   std::size_t i = 0;
   for (const auto& a : s.agents) {
     if (!a->alive || a->robot < 0) continue;
-    robots.push_back({a->id, a->side, poses[i++]});
+    robots.push_back({a->id, a->side, poses[i++], a->unum, a->robot_type});
   }
   std::string out;
   s.monitor.write_full(s.game, ball, robots, out);
