@@ -282,7 +282,10 @@ long Server::run() {
       s.io.poll();
       continue;
     }
-    if (s.params.real_time) s.io.run_one_until(next_tick);
+    // Ready but early (real time): wait for the tick or any event. Not ready (no agent yet, or a
+    // (syn) missing): wait for the next event; the tick is then in the past and the cycle runs
+    // as soon as the agents are ready. (run_one_until() with a past time runs nothing.)
+    if (s.params.real_time && s.sim.ready()) s.io.run_one_until(next_tick);
     else s.io.run_one();
   }
   boost::system::error_code ec;

@@ -3,6 +3,8 @@
 // scenario. Label: integration.
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -238,4 +240,55 @@ TEST(ServerProcess, KillsimStopsTheServer) {
 }
 
 }  // namespace
+// --real-time: cycles are paced to the wall clock (a person watching), and a monitor (as
+// RoboViz) that connects first receives the scene while a `gaitswarm walk` walks the robot.
+TEST(ServerProcess, RealTimePacesCyclesAndAMonitorWatchesAWalk) {
+  SimProcess sim({"--training", "--real-time"});
+  ASSERT_TRUE(sim.ok());
+  FramedClient monitor(sim.monitor_port());
+  ASSERT_TRUE(monitor.connected());
+  const auto walk_json = std::filesystem::temp_directory_path() / ("gaitswarm_rt_walk_" + std::to_string(getpid()) + ".json");
+  std::string cmd = std::string(GAITSWARM_BINARY) + " --log-level warn walk --host 127.0.0.1 --port " +
+                    std::to_string(sim.agent_port()) + " --monitor-port " + std::to_string(sim.monitor_port()) +
+                    " --time 3 --distance 10 --json " + walk_json.string() + " >/dev/null 2>&1";
+  const auto t0 = std::chrono::steady_clock::now();
+  std::thread walker([&] { EXPECT_EQ(std::system(cmd.c_str()), 0); });
+  double first_time = -1, last_time = -1;
+  int frames = 0;
+  std::string last;
+  while (auto m = monitor.receive()) {
+    ++frames;
+    const auto t = m->find("(time ");
+    if (t != std::string::npos) {
+      const double time = std::stod(m->substr(t + 6));
+      if (first_time < 0) first_time = time;
+      last_time = time;
+    }
+    last = *m;
+    if (std::chrono::steady_clock::now() - t0 > std::chrono::seconds(30)) break;
+    if (std::filesystem::exists(walk_json) && frames > 0 && std::filesystem::file_size(walk_json) > 0) break;
+  }
+  walker.join();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::ifstream in(walk_json);
+  const auto result = nlohmann::json::parse(in, nullptr, false);
+  std::filesystem::remove(walk_json);
+  ASSERT_FALSE(result.is_discarded());
+  EXPECT_FALSE(result["fell"].get<bool>());
+  EXPECT_GT(result["distance_m"].get<double>(), 0.5);  // 3 s of walking at ~0.4 m/s
+  // Paced: the simulated time the monitor saw cannot run ahead of the wall clock (sync mode
+  // alone runs ~100x faster), and a message arrived every second cycle (25 per simulated s).
+  ASSERT_GT(last_time, first_time);
+  const double sim_span = last_time - first_time;
+  EXPECT_GE(sim_span, 3.0);
+  EXPECT_LE(sim_span, wall + 0.1) << "simulated " << sim_span << " s in " << wall << " s of wall time";
+  EXPECT_NEAR(frames / sim_span, 25.0, 3.0);
+  EXPECT_NE(last.find("(RDS 0 1)"), std::string::npos);
+  // A walking robot: most of its bodies moved more than 5 mm between two messages, so the delta
+  // carries their transforms (a standing one sends none).
+  std::size_t moved = 0;
+  for (auto i = last.find("(SLT"); i != std::string::npos; i = last.find("(SLT", i + 1)) ++moved;
+  EXPECT_GE(moved, 10u) << last;
+}
+
 }  // namespace gaitswarm::sim
