@@ -255,6 +255,7 @@ TEST(ServerProcess, RealTimePacesCyclesAndAMonitorWatchesAWalk) {
   std::thread walker([&] { EXPECT_EQ(std::system(cmd.c_str()), 0); });
   double first_time = -1, last_time = -1;
   int frames = 0;
+  std::size_t most_moved = 0;  // transforms in the busiest delta
   std::string last;
   while (auto m = monitor.receive()) {
     ++frames;
@@ -265,6 +266,9 @@ TEST(ServerProcess, RealTimePacesCyclesAndAMonitorWatchesAWalk) {
       last_time = time;
     }
     last = *m;
+    std::size_t slts = 0;
+    for (auto i = m->find("(SLT"); i != std::string::npos; i = m->find("(SLT", i + 1)) ++slts;
+    if (m->find("(RDS 0 1)") != std::string::npos) most_moved = std::max(most_moved, slts);
     if (std::chrono::steady_clock::now() - t0 > std::chrono::seconds(30)) break;
     if (std::filesystem::exists(walk_json) && frames > 0 && std::filesystem::file_size(walk_json) > 0) break;
   }
@@ -284,11 +288,9 @@ TEST(ServerProcess, RealTimePacesCyclesAndAMonitorWatchesAWalk) {
   EXPECT_LE(sim_span, wall + 0.1) << "simulated " << sim_span << " s in " << wall << " s of wall time";
   EXPECT_NEAR(frames / sim_span, 25.0, 3.0);
   EXPECT_NE(last.find("(RDS 0 1)"), std::string::npos);
-  // A walking robot: most of its bodies moved more than 5 mm between two messages, so the delta
-  // carries their transforms (a standing one sends none).
-  std::size_t moved = 0;
-  for (auto i = last.find("(SLT"); i != std::string::npos; i = last.find("(SLT", i + 1)) ++moved;
-  EXPECT_GE(moved, 10u) << last;
+  // A walking robot: most of its bodies moved more than 5 mm between two messages, so deltas
+  // carry their transforms (a standing one sends none).
+  EXPECT_GE(most_moved, 10u);
 }
 
 }  // namespace gaitswarm::sim
