@@ -6,7 +6,7 @@
 //                         [--functions f,g,..] [--rotated] [--period P]
 // Algorithms: clpso (Liang's sequential pool update), clpso_sync (per-iteration update),
 // pclpso4 (4 groups x 10 particles, same total budget), pclpso4_each (4 x 10, 30,000 per group),
-// pso (ours), pagmo_pso (pagmo2 pso, defaults), pagmo_pso_gbest, cmaes, ga, cfo.
+// pclpso<G>x<K> (G groups x K particles, same total budget), pso (ours), pagmo_pso (pagmo2 pso, defaults), pagmo_pso_gbest, cmaes, ga, cfo.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -48,6 +48,13 @@ double run_one(const std::string& alg, const pso::BenchmarkFunction& f, std::int
   if (alg == "pclpso4" || alg == "pclpso4_each") {
     sc.topology = {4, 10, g_period};
     if (alg == "pclpso4_each") sc.max_evaluations = 4 * evals;
+    return pso::run_swarm(cost, sc, seed).best.cost - f.optimum_value();
+  }
+  // PCLPSO with G groups of K particles sharing the total budget, "pclpso<G>x<K>" (pclpso4x3:
+  // 4 groups of 3, 12 particles in all, about the swarm size of the others).
+  if (alg.rfind("pclpso", 0) == 0 && alg.find('x') != std::string::npos) {
+    const auto x = alg.find('x');
+    sc.topology = {std::stoi(alg.substr(6, x - 6)), std::stoi(alg.substr(x + 1)), g_period};
     return pso::run_swarm(cost, sc, seed).best.cost - f.optimum_value();
   }
   if (alg == "pagmo_pso" || alg == "pagmo_pso_gbest") {
