@@ -14,6 +14,11 @@ JointController::JointController(int robot_type, double gain) : type_(&nao::robo
   if (!(gain > 0 && gain <= 1)) throw std::invalid_argument("joint controller gain must be in (0, 1]");
 }
 
+void JointController::set_gain(double gain) {
+  if (!(gain > 0 && gain <= 1)) throw std::invalid_argument("joint controller gain must be in (0, 1]");
+  gain_ = gain;
+}
+
 JointArray JointController::command(const JointArray& measured, const JointArray& target) {
   JointArray v{};
   constexpr double deg = std::numbers::pi / 180;

@@ -1,6 +1,7 @@
 #include "gaitswarm/walk_engine/parameters.hpp"
 
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 #include <utility>
 
@@ -132,6 +133,31 @@ WalkParameters from_vector(const WalkParameters& base, const std::vector<double>
     p.*(fields[i].second) = x[i];
   }
   return p;
+}
+
+}  // namespace gaitswarm::walk_engine
+
+namespace gaitswarm::walk_engine {
+
+WalkParameters blend(const WalkParameters& a, const WalkParameters& b, double alpha) {
+  if (a.robot_type != b.robot_type)
+    throw std::invalid_argument("cannot blend walk parameters of robot types " + std::to_string(a.robot_type) +
+                                " and " + std::to_string(b.robot_type));
+  if (!(alpha >= 0.0 && alpha <= 1.0)) throw std::invalid_argument("blend factor outside [0, 1]");
+  using P = WalkParameters;
+  static constexpr double P::*kFields[] = {
+      &P::step_length, &P::step_width, &P::swing_height, &P::turn_per_step, &P::step_time,
+      &P::body_height, &P::leg_length, &P::hip_height, &P::com_offset, &P::com_max,
+      &P::com_next, &P::arm_swing, &P::zmp_offset, &P::double_support_time, &P::start_time,
+      &P::stop_time, &P::zmp_heel, &P::zmp_toe, &P::max_side_step, &P::max_forward_change,
+      &P::max_side_change, &P::max_turn_change, &P::torso_pitch, &P::position_gain,
+      &P::gyro_pitch_gain, &P::gyro_roll_gain, &P::zmp_gain, &P::shoulder_pitch,
+      &P::shoulder_roll, &P::elbow_roll};
+  // Every field but robot_type is listed: a field added to WalkParameters must be added here.
+  static_assert(sizeof(P) == (std::size(kFields) + 1) * sizeof(double), "blend(): a WalkParameters field is missing");
+  WalkParameters out = a;
+  for (auto f : kFields) out.*f = a.*f + alpha * (b.*f - a.*f);
+  return out;
 }
 
 }  // namespace gaitswarm::walk_engine

@@ -42,7 +42,36 @@ WalkEngine::WalkEngine(const WalkParameters& params)
       footsteps_(params),
       com_(params.body_height),
       controller_(params.robot_type, params.position_gain),
-      legs_{nao::leg_geometry(params.robot_type, Side::Left), nao::leg_geometry(params.robot_type, Side::Right)} {}
+      legs_{nao::leg_geometry(params.robot_type, Side::Left), nao::leg_geometry(params.robot_type, Side::Right)},
+      blend_from_(params),
+      blend_to_(params) {}
+
+void WalkEngine::set_parameters(const WalkParameters& next, double blend_s) {
+  if (next.robot_type != params_.robot_type)
+    throw std::invalid_argument("set_parameters: robot type " + std::to_string(next.robot_type) + " instead of " +
+                                std::to_string(params_.robot_type));
+  if (!(blend_s >= 0.0)) throw std::invalid_argument("set_parameters: blend time must be >= 0 s");
+  blend_from_ = params_;
+  blend_to_ = next;
+  blend_start_ = clock_;
+  blend_s_ = (phase_ == WalkPhase::Standing || t0_ < 0) ? 0.0 : blend_s;
+  if (blend_s_ == 0.0) {
+    params_ = next;
+    footsteps_.set_parameters(params_);
+    com_.set_height(params_.body_height);
+    controller_.set_gain(params_.position_gain);
+  }
+}
+
+void WalkEngine::apply_blend() {
+  if (blend_s_ <= 0) return;
+  const double alpha = std::clamp((clock_ - blend_start_) / blend_s_, 0.0, 1.0);
+  params_ = alpha >= 1.0 ? blend_to_ : blend(blend_from_, blend_to_, alpha);
+  footsteps_.set_parameters(params_);
+  com_.set_height(params_.body_height);
+  controller_.set_gain(params_.position_gain);
+  if (alpha >= 1.0) blend_s_ = 0;
+}
 
 void WalkEngine::start_walking(double t, const WalkRequest& request) {
   const bool left_first = request.turn > 0 || (request.turn == 0 && request.side >= 0);
@@ -56,7 +85,7 @@ void WalkEngine::start_walking(double t, const WalkRequest& request) {
   com_.append_rest((xy(left_.pose) + xy(right_.pose)) / 2, nao::kCycle);
   com_.append_double_support(support.pose, ss.state(0), params_.start_time);
   com_.append_single_support(ss);
-  current_ = Step{support, from, *to, t + nao::kCycle + params_.start_time, 0};
+  current_ = make_step(support, from, *to, t + nao::kCycle + params_.start_time, 0);
   next_.reset();
   stop_end_ = 0;
   phase_ = WalkPhase::Starting;
@@ -70,12 +99,12 @@ void WalkEngine::plan_ahead(const WalkRequest& request) {
     const auto ss = plan_single_support(params_, cur.support.pose, cur.to.pose, n2->pose);
     com_.append_double_support(cur.support.pose, ss.state(0), params_.double_support_time);
     com_.append_single_support(ss);
-    next_ = Step{cur.to, cur.support, *n2, cur.t0 + params_.step_period(), cur.index + 1};
+    next_ = make_step(cur.to, cur.support, *n2, cur.t0 + cur.step_time + params_.double_support_time, cur.index + 1);
   } else {
     const Eigen::Vector2d mid = (xy(cur.support.pose) + xy(cur.to.pose)) / 2;
     com_.append_double_support(cur.support.pose, ComState{mid, {0, 0}}, params_.stop_time);
     next_.reset();
-    stop_end_ = cur.t0 + params_.step_time + params_.stop_time;
+    stop_end_ = cur.t0 + cur.step_time + params_.stop_time;
   }
 }
 
@@ -100,7 +129,7 @@ void WalkEngine::advance(double t, const WalkRequest& request) {
   const double tau = t - cur.t0;
   if (tau < 0)
     phase_ = WalkPhase::Starting;
-  else if (tau < params_.step_time)
+  else if (tau < cur.step_time)
     phase_ = WalkPhase::SingleSupport;
   else
     phase_ = next_ ? WalkPhase::DoubleSupport : WalkPhase::Stopping;
@@ -114,12 +143,12 @@ Pose2 WalkEngine::foot_at(Side side, double t, double* height, double* swing_x) 
   const Step& st = (next_ && t >= next_->t0) ? *next_ : *current_;
   if (side == st.support.side) return st.support.pose;
   const double tau = t - st.t0;
-  const double s = swing_progress(tau, params_.step_time);
+  const double s = swing_progress(tau, st.step_time);
   Pose2 p;
   p.x = st.from.pose.x + s * (st.to.pose.x - st.from.pose.x);
   p.y = st.from.pose.y + s * (st.to.pose.y - st.from.pose.y);
   p.yaw = wrap(st.from.pose.yaw + s * wrap(st.to.pose.yaw - st.from.pose.yaw));
-  if (tau > 0 && tau < params_.step_time) *height = swing_height(tau, params_.step_time, params_.swing_height);
+  if (tau > 0 && tau < st.step_time) *height = swing_height(tau, st.step_time, st.swing_height);
   if (swing_x) *swing_x = relative(st.from.pose, p).x;
   return p;
 }
@@ -249,6 +278,7 @@ WalkOutput WalkEngine::update(const SensorData& s, const WalkRequest& request) {
     right_ = {Side::Right, {0, -params_.step_width / 2, 0}};
   }
   clock_ = s.time - t0_;
+  apply_blend();
   advance(clock_, request);
 
   WalkOutput out;

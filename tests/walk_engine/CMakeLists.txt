@@ -4,7 +4,7 @@ set(_walk_test_deps gaitswarm::walk_engine nlohmann_json::nlohmann_json)
 # The short in-process walk against the embedded simulator's World (tests may use sim; the
 # walk engine library itself never does).
 if(TARGET gaitswarm::sim)
-  list(APPEND _walk_test_sources world_walk_test.cpp)
+  list(APPEND _walk_test_sources world_walk_test.cpp switch_test.cpp)
   list(APPEND _walk_test_deps gaitswarm::sim)
 endif()
 gaitswarm_test(gaitswarm_walk_engine_tests SOURCES ${_walk_test_sources} DEPS ${_walk_test_deps})

@@ -46,6 +46,8 @@ SingleSupportPiece plan_single_support(const WalkParameters& p, const Pose2& pre
 class ComTrajectory {
  public:
   explicit ComTrajectory(double height) : height_(height) {}
+  /// LIPM height z_c for the ZMP of Eq. (1) from now on (a parameter switch), m.
+  void set_height(double height) { height_ = height; }
 
   /// Appends a single-support piece starting at the current end time. Its start state must be
   /// the current end state (throws std::logic_error if position differs by > 1 mm) unless the

@@ -57,6 +57,9 @@ class FootstepPlanner {
 
   const StepCommand& command() const { return command_; }
   void reset() { command_ = {}; }
+  /// New limits (step length, width, turn, change limits) for the following steps; the command
+  /// so far is kept, so the step size still changes by at most the max_*_change per step.
+  void set_parameters(const WalkParameters& params) { params_ = params; }
 
  private:
   WalkParameters params_;

@@ -26,6 +26,8 @@ class JointController {
   JointArray command(const JointArray& measured, const JointArray& target);
   /// Forget the previous command (after a reset/beam, when all joints were stopped).
   void reset() { last_.fill(0); }
+  /// New gain in (0, 1] (a parameter switch); throws std::invalid_argument outside.
+  void set_gain(double gain);
   const JointArray& last_command() const { return last_; }
 
  private:

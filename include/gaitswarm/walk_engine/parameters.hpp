@@ -54,6 +54,11 @@ struct WalkParameters {
   double step_period() const { return step_time + double_support_time; }
 };
 
+/// Every field of `a` moved linearly toward `b`: a + alpha (b - a), alpha in [0, 1]. The robot
+/// type must be the same (std::invalid_argument otherwise). Used to switch parameter sets while
+/// walking (WalkEngine::set_parameters).
+WalkParameters blend(const WalkParameters& a, const WalkParameters& b, double alpha);
+
 /// One row of configs/walk/parameters.json.
 struct ParameterSpec {
   std::string name;

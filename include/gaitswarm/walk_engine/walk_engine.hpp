@@ -83,7 +83,20 @@ class WalkEngine {
   /// One cycle. The first call defines the stance (feet at step_width, standing).
   WalkOutput update(const SensorData& sensors, const WalkRequest& request);
 
+  /// Switches to another parameter set (for instance from the straight-walk set to the turning
+  /// set of layered learning) without a jump: every parameter moves linearly from its value now
+  /// to `next`'s over `blend_s` seconds of walking. Each step is planned (footholds Eq. 18, COM
+  /// Eqs. 2-15) with the values at the moment it is planned and keeps its own single-support time
+  /// and swing height (Eqs. 16-17) to its end; the per-cycle terms (hip height, COM offset, arm
+  /// swing, feedback gains) follow the blend every cycle. Standing, or blend_s = 0: at once.
+  /// Calling it again during a blend starts a new blend from the current values.
+  /// Throws std::invalid_argument for another robot type or blend_s < 0.
+  void set_parameters(const WalkParameters& next, double blend_s = 0.5);
+  /// The values in use this cycle (during a blend: between the old and the new set).
   const WalkParameters& parameters() const { return params_; }
+  /// The set being switched to (the current one when no switch is under way).
+  const WalkParameters& target_parameters() const { return blend_to_; }
+  bool switching() const { return blend_s_ > 0; }
   WalkPhase phase() const { return phase_; }
 
  private:
@@ -91,7 +104,13 @@ class WalkEngine {
     Footstep support, from, to;
     double t0 = 0;  ///< start of its single support, s
     int index = 0;
+    double step_time = 0;     ///< its single-support time T_s (the value when it was planned), s
+    double swing_height = 0;  ///< its swing height H_sw, m
   };
+  Step make_step(const Footstep& support, const Footstep& from, const Footstep& to, double t0, int index) const {
+    return Step{support, from, to, t0, index, params_.step_time, params_.swing_height};
+  }
+  void apply_blend();
   void start_walking(double t, const WalkRequest& request);
   void plan_ahead(const WalkRequest& request);
   void advance(double t, const WalkRequest& request);
@@ -115,6 +134,8 @@ class WalkEngine {
   double clock_ = 0;                 ///< plan time of this frame
   Eigen::Vector2d zmp_error_{0, 0};  ///< low-passed measured-minus-planned ZMP
   WalkPhase last_phase_ = WalkPhase::Standing;
+  WalkParameters blend_from_, blend_to_;  ///< parameter switch: from -> to over blend_s_
+  double blend_start_ = 0, blend_s_ = 0;  ///< plan time of the switch, its duration (0: none)
 };
 
 }  // namespace gaitswarm::walk_engine
