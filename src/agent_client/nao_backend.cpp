@@ -104,8 +104,10 @@ class NaoEpisodeBackend final : public FitnessBackend {
  private:
   static fitness::RunnerOptions runner_options(const TrainConfig& config, const SimulatorEndpoint& sim,
                                                const walk_engine::WalkParameters& base) {
-    return fitness::make_runner_options(fitness::load_fitness_config(resolve_config_path(config.run.objective.fitness)),
-                                        base.robot_type, sim.host, sim.port, sim.monitor_port);
+    auto ro = fitness::make_runner_options(fitness::load_fitness_config(resolve_config_path(config.run.objective.fitness)),
+                                           base.robot_type, sim.host, sim.port, sim.monitor_port);
+    if (config.run.objective.switch_from_base) ro.gait_switch = fitness::GaitSwitch{base, 0.15, 0.5};
+    return ro;
   }
 
   std::vector<walk_engine::ParameterSpec> table_;

@@ -34,6 +34,8 @@ namespace {
 
 struct EvalOptions {
   std::string params_file;
+  std::string straight_params_file;
+  double switch_blend_s = 0.5;
   std::string table_file;
   std::string fitness_file;
   std::string protocol = "straight";
@@ -127,7 +129,17 @@ int run_eval(const EvalOptions& o) {
     monitor_port = sim->monitor_port();
     log->info("started gaitswarm sim on agent port {}, monitor port {}", agent_port, monitor_port);
   }
-  const fitness::RunnerOptions ro = fitness::make_runner_options(fc, walk.robot_type, host, agent_port, monitor_port);
+  fitness::RunnerOptions ro = fitness::make_runner_options(fc, walk.robot_type, host, agent_port, monitor_port);
+  if (!o.straight_params_file.empty()) {
+    // Layered learning's two sets: --params while turning, --straight-params otherwise.
+    fitness::GaitSwitch sw;
+    sw.straight = walk_engine::load_walk_parameter_file(o.straight_params_file, defaults, table);
+    if (sw.straight.robot_type != walk.robot_type)
+      throw ConfigError("--straight-params: robot type " + std::to_string(sw.straight.robot_type) + ", --params: " +
+                        std::to_string(walk.robot_type));
+    sw.blend_s = o.switch_blend_s;
+    ro.gait_switch = sw;
+  }
   fitness::EpisodeRunner runner(ro);
   if (auto err = runner.connect()) {
     std::cerr << "gaitswarm eval: cannot connect: " << err->message << "\n";
@@ -188,6 +200,11 @@ void add_eval(CLI::App& app, int& exit_code) {
   auto* sub = app.add_subcommand("eval", "test protocols of the paper: straight 15 m (Table 2), turns (Table 3)");
   sub->add_option("--params", o->params_file,
                   "walk config, training result best.json or {name: value}; overlays configs/walk/default.json");
+  sub->add_option("--straight-params", o->straight_params_file,
+                  "second parameter set, used while walking straight; --params is then used while turning, "
+                  "switched while walking (layered learning: stage 1 here, stage 2 in --params)");
+  sub->add_option("--switch-blend", o->switch_blend_s, "seconds of blending at a parameter-set switch")
+      ->check(CLI::Range(0.0, 5.0))->capture_default_str();
   sub->add_option("--table", o->table_file, "optimised parameters' table (default configs/walk/parameters.json)");
   sub->add_option("--fitness-config", o->fitness_file, "episode/fitness config (default configs/fitness/f1.json)");
   sub->add_option("--physics", o->physics, "physics of the own simulator (without --host): fast or exact")

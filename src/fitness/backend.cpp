@@ -23,6 +23,7 @@ std::map<std::string, double> summarise(const std::vector<EpisodeResult>& trials
     m["f_reward"] += r.terms.f_reward / n;
     m["distance_m"] += r.distance / n;
     m["progress_m"] += r.progress / n;
+    m["gait_switches"] += static_cast<double>(r.gait_switches) / n;
     m["time_s"] += r.time / n;
     m["speed_mps"] += r.speed / n;
     m["fell"] += (r.fell ? 1.0 : 0.0) / n;

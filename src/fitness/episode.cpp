@@ -51,15 +51,32 @@ struct EpisodeRunner::State {
   double wake = 0;                 // extra head-yaw velocity of the next reply (wake pulse)
   int non_finite = 0;              // non-finite engine velocities replaced by 0
   std::optional<EpisodeError> error;
+  const std::optional<GaitSwitch>& gait_switch;
+  const walk_engine::WalkParameters turn_set;  // the episode's parameters
+  bool turning = false;                        // the turning set is (being switched) in use
+  int switches = 0;
 
   State(simspark::Connection& a, simspark::TrainerConnection& t, const FitnessConfig& c,
-        const walk_engine::WalkParameters& params)
+        const walk_engine::WalkParameters& params, const std::optional<GaitSwitch>& sw)
       : agent(a),
         trainer(t),
         cfg(c),
         robot_type(params.robot_type),
-        engine(params),
-        tilt(c.episode.tilt_gain, c.episode.tilt_acc_tolerance) {}
+        engine(sw ? sw->straight : params),
+        tilt(c.episode.tilt_gain, c.episode.tilt_acc_tolerance),
+        gait_switch(sw),
+        turn_set(params) {}
+
+  // With a gait switch: the turning set while turning, the straight set otherwise (hysteresis).
+  void choose_set(const walk_engine::WalkRequest& request) {
+    if (!gait_switch) return;
+    const double turn = std::abs(request.turn);
+    const bool want = turning ? turn > 0.5 * gait_switch->turn_threshold : turn > gait_switch->turn_threshold;
+    if (want == turning) return;
+    turning = want;
+    ++switches;
+    engine.set_parameters(turning ? turn_set : gait_switch->straight, gait_switch->blend_s);
+  }
 
   // Receives the next frame and updates the estimates. False on error (stored in `error`).
   bool receive() {
@@ -89,6 +106,7 @@ struct EpisodeRunner::State {
 
   // One engine cycle on the current frame; sends its velocities. Returns the output.
   std::optional<walk_engine::WalkOutput> act(const walk_engine::WalkRequest& request) {
+    choose_set(request);
     walk_engine::WalkOutput out = engine.update(sensors, request);
     std::vector<simspark::AgentCommand> cmds;
     const nao::RobotType& type = nao::robot_type(robot_type);
@@ -190,7 +208,7 @@ EpisodeOutcome EpisodeRunner::run(const walk_engine::WalkParameters& params, con
   int attempt = 0;
   std::string why;
   for (attempt = 1; attempt <= ep.reset_attempts; ++attempt) {
-    st.emplace(agent_, trainer_, cfg, params);
+    st.emplace(agent_, trainer_, cfg, params, opt_.gait_switch);
     // a) joints to the stance, wherever the robot is
     for (int i = 0; i < std::max(1, cycles_for(ep.prepose_time)); ++i)
       if (!st->cycle(stand)) return failure(st->error->kind, st->error->message);
@@ -311,6 +329,7 @@ EpisodeOutcome EpisodeRunner::run(const walk_engine::WalkParameters& params, con
   r.time = t;
   r.end = *s.pose;
   r.non_finite_commands = s.non_finite;
+  r.gait_switches = s.switches;
   if (s.non_finite > 0) log->warn("walk engine produced {} non-finite joint velocities (sent as 0)", s.non_finite);
   const Eigen::Vector2d p1(r.end.x, r.end.y);
   r.distance = (p1 - p0).norm();

@@ -39,6 +39,7 @@ RunConfig read_run_config(ConfigReader& r) {
   o.read("base", c.objective.base);
   o.read("fitness", c.objective.fitness);
   o.read("init_spread", c.objective.init_spread, 0.0, 1.0);
+  o.read("switch_from_base", c.objective.switch_from_base);
   if (c.objective.function == "rosenbrock" && c.objective.dimension < 2) {
     o.fail("dimension", "must be >= 2 for rosenbrock");
   }

@@ -112,6 +112,39 @@ TEST(EpisodeIntegration, ShortF1EpisodeAgainstTheSimulator) {
   EXPECT_NEAR(second.result->start.x, -5.0, 0.1);
 }
 
+// Layered learning's two sets in one walk: the straight set while heading for the target, the
+// turning set while turning toward it (a target 90 degrees to the left); the episode counts the
+// switches, and without a switch configured there are none.
+TEST(EpisodeIntegration, GaitSwitchUsesTheTurningSetWhileTurning) {
+  SimServer sim;
+  ASSERT_TRUE(sim.ok()) << "gaitswarm sim did not start";
+  RunnerOptions o = sim.options();
+  walk_engine::WalkParameters straight{};
+  walk_engine::WalkParameters turn = straight;
+  turn.turn_per_step = 0.35;
+  o.gait_switch = GaitSwitch{straight, 0.15, 0.4};
+  EpisodeGoal goal;
+  goal.kind = EpisodeGoal::Kind::Targets;
+  goal.targets = {Eigen::Vector2d(0.0, 3.0)};
+  goal.time_limit = 20.0;
+  {
+    EpisodeRunner runner(o);
+    ASSERT_FALSE(runner.connect().has_value());
+    const EpisodeOutcome out = runner.run(turn, goal, Eigen::Vector3d(-5.0, 0.0, 0.0), 3);
+    ASSERT_TRUE(out.ok()) << out.error->message;
+    EXPECT_FALSE(out.result->fell);
+    EXPECT_GE(out.result->gait_switches, 2) << "turning set in, straight set back";
+    EXPECT_EQ(out.result->arrival_times.size(), 1u);
+  }  // disconnects: the simulator serves the next runner
+
+  RunnerOptions plain = sim.options();
+  EpisodeRunner runner2(plain);
+  ASSERT_FALSE(runner2.connect().has_value());
+  const EpisodeOutcome out2 = runner2.run(turn, goal, Eigen::Vector3d(-5.0, 0.0, 0.0), 3);
+  ASSERT_TRUE(out2.ok()) << out2.error->message;
+  EXPECT_EQ(out2.result->gait_switches, 0);
+}
+
 TEST(EpisodeIntegration, ResetThatCannotSucceedIsAnErrorNotAFitness) {
   SimServer sim;
   ASSERT_TRUE(sim.ok()) << "gaitswarm sim did not start";

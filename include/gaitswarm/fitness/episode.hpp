@@ -65,6 +65,7 @@ struct EpisodeResult {
   int cycles = 0;                     ///< walk cycles
   int reset_attempts = 0;             ///< resets needed (1 = first try)
   int non_finite_commands = 0;        ///< non-finite walk-engine velocities replaced by 0
+  int gait_switches = 0;              ///< parameter-set switches (RunnerOptions::gait_switch)
 };
 
 /// Why an episode could not produce a result.
@@ -82,11 +83,22 @@ struct EpisodeOutcome {
   bool ok() const { return result.has_value(); }
 };
 
+/// Two parameter sets in one walk (layered learning): the episode walks with `straight` while
+/// the steering asks for little turning and with the episode's own parameters (the turning set)
+/// while it turns, switched by WalkEngine::set_parameters (no jump), so the transition is part of
+/// what the episode measures.
+struct GaitSwitch {
+  walk_engine::WalkParameters straight;  ///< used while |turn request| <= turn_threshold
+  double turn_threshold = 0.15;          ///< rad/s: above it the turning set; back below half of it
+  double blend_s = 0.5;                  ///< s of blending at each switch
+};
+
 /// Connections and config of a runner.
 struct RunnerOptions {
   simspark::ConnectionOptions agent;     ///< host, port, robot type, team; sync mode required
   simspark::TrainerOptions trainer;      ///< monitor port
   FitnessConfig fitness;
+  std::optional<GaitSwitch> gait_switch;  ///< if set, episodes switch between the two sets
 };
 
 /// The options every client uses: `fitness`, one NAO of `robot_type` as team "gaitswarm" in sync

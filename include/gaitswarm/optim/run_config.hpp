@@ -47,6 +47,10 @@ struct ObjectiveConfig {
   /// gait only: particles start in base +- init_spread x (upper - lower), clipped to the bounds
   /// (layered learning starts from the hand-tuned or the previous stage's parameters); 1 = whole box.
   double init_spread = 0.15;
+  /// gait only: layered learning's switch. Episodes walk with the base while going straight and
+  /// with the candidate while turning, switched while walking (fitness::GaitSwitch), so stage 2
+  /// optimises the turning set together with the transition from the stage-1 set.
+  bool switch_from_base = false;
   bool is_gait() const { return function == "gait"; }
 };
 
