@@ -17,5 +17,6 @@ void add_swap(CLI::App& app, int& exit_code);     ///< swap daemon of one group 
 void add_agent(CLI::App& app, int& exit_code);    ///< particle agent (Algorithm 4)
 void add_compare(CLI::App& app, int& exit_code);  ///< algorithm comparison experiment
 void add_report(CLI::App& app, int& exit_code);   ///< HTML report of a run directory
+void add_history(CLI::App& app, int& exit_code);  ///< history.csv from the groups' journals
 
 }  // namespace gaitswarm::cli

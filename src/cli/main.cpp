@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   c::add_agent(app, exit_code);
   c::add_compare(app, exit_code);
   c::add_report(app, exit_code);
+  c::add_history(app, exit_code);
 
   try {
     app.parse(argc, argv);
