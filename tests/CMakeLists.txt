@@ -1,7 +1,7 @@
 # One GoogleTest executable per area; integration tests (real processes) carry the label
 # "integration", fuzz/bounded random-input tests the label "fuzz".
 add_subdirectory(common)
-foreach(area nao simspark sim walk_engine fitness pso optim net master slave_swap agent_client report cli integration)
+foreach(area nao simspark sim walk_engine fitness pso optim net master slave_swap agent_client report cli integration cluster)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
