@@ -14,7 +14,7 @@
 #   swap g        on node g mod N (one group per node when N = G)
 #   agent g.i     beside its swap, each with its own simulator in the same step (a
 #                 `gaitswarm sim` on 127.0.0.1, or the config's rcssserver3d); gait runs only
-#   T must be at least 1 + G + G*K (benchmark functions: 1 + G + G*K as well, agents without a
+#   T must be at least 1 + G + G*K (also for benchmark functions, whose agents run without a
 #   simulator). With --exclusive every CPU of a node is the job's and the placement always fits.
 #
 # How the roles find each other: the master binds its node's address (Slurm's NodeAddr) and
