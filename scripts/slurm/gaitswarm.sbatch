@@ -84,6 +84,11 @@ node_ip() {
 mkdir -p "$run/logs"
 resume=()
 if [ -f "$run/master.json" ]; then
+  stopped=$(grep -o '"stopped":"[^"]*"' "$run/master.json" | cut -d'"' -f4)
+  if [ -n "$stopped" ] && [ "$stopped" != interrupted ]; then
+    echo "the run in $run has finished already ($stopped); nothing to resume"
+    exit 0
+  fi
   resume=(--resume)
   echo "resuming the run in $run"
 else

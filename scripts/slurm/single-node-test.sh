@@ -10,7 +10,8 @@
 # more CPUs declared than it has so the 1 + G + G*K one-CPU steps fit, cgroup-free
 # proctrack/linuxproc and task/none), starts munged, slurmctld and slurmd, submits the sbatch
 # script (2 groups x 2 agents, 16 evaluations of the F1 10 s episode, fast physics), waits for
-# it and checks best.json, history.csv and the step logs; then a second run is cancelled after
+# it and checks best.json, history.csv and the step logs; the same for a rastrigin10 run
+# (agents without simulators); a finished run submitted again must stay as it is; then a gait run is cancelled after
 # its first exchange and submitted again with the same run directory, which must resume and
 # finish with every evaluation journaled once. Stops the daemons it started on every exit path
 # and prints the time of each phase. GAITSWARM_SLURM_KEEP=1 keeps the temporary directory.
@@ -154,15 +155,21 @@ cat >"$work/gait.json" <<'EOF'
  "simulator": {"physics": "fast"},
  "distributed": {"retry_s": 30}}
 EOF
-budget=16 groups=2 agents=2
+cat >"$work/rastrigin.json" <<'EOF'
+{"algorithm": "pclpso", "objective": {"function": "rastrigin", "dimension": 10},
+ "max_evaluations": 600, "seed": 9,
+ "swarm": {"groups": 2, "agents_per_group": 2, "exchange_period": 5},
+ "distributed": {"retry_s": 30}}
+EOF
+groups=2 agents=2
 tasks=$((1 + groups + groups * agents))
 
-# submit RUN_DIR OUT: submits the sbatch script; the job id in $job.
+# submit CONFIG RUN_DIR OUT: submits the sbatch script; the job id in $job.
 submit() {
   job=$(GAITSWARM="$bin" GAITSWARM_CONFIG_DIR="$src/configs" \
-    sbatch --parsable --nodes=1 --ntasks="$tasks" --time=10 --chdir="$work" --output="$2" \
-    "$here/gaitswarm.sbatch" "$work/gait.json" "$1") || fail "sbatch refused the job"
-  echo "submitted job $job ($tasks tasks) for $1"
+    sbatch --parsable --nodes=1 --ntasks="$tasks" --time=10 --chdir="$work" --output="$3" \
+    "$here/gaitswarm.sbatch" "$1" "$2") || fail "sbatch refused the job"
+  echo "submitted job $job ($tasks tasks) for $2"
 }
 job_state() { scontrol show job "$job" -o 2>/dev/null | tr ' ' '\n' | sed -n 's/^JobState=//p'; }
 # wait_job STATE...: until the job is in one of STATEs (fails on any other final state).
@@ -181,14 +188,17 @@ wait_job() {
 }
 # check RUN_DIR OUT [resumed]: the results of a finished run.
 check() {
-  local run=$1 out=$2 resumed=${3:-} best="$1/best.json" evals rows journaled dups
+  local run=$1 out=$2 resumed=${3:-} best="$1/best.json" evals rows journaled dups budget per_exchange dim
+  budget=$(jq .max_evaluations "$run/config.json")
+  per_exchange=$((groups * agents * $(jq .swarm.exchange_period "$run/config.json")))
+  dim=$(jq 'if .objective.function == "gait" then 13 else .objective.dimension end' "$run/config.json")
   [ -s "$best" ] || fail "no $best"
   [ "$(jq -r .stop_reason "$best")" = "evaluation budget" ] || fail "stop_reason $(jq -c .stop_reason "$best")"
   # The master stops at the first exchange that reaches the budget (exchanges of G*K*P evaluations).
   evals=$(jq -r .evaluations "$best")
-  { [ "$evals" -ge "$budget" ] && [ "$evals" -lt $((budget + groups * agents)) ]; } ||
+  { [ "$evals" -ge "$budget" ] && [ "$evals" -lt $((budget + per_exchange)) ]; } ||
     fail "$evals evaluations for a budget of $budget"
-  [ "$(jq '.parameters | length' "$best")" = 13 ] || fail "best.json does not hold the 13 gait parameters"
+  [ "$(jq '.parameters | length' "$best")" = "$dim" ] || fail "best.json does not hold the $dim parameters"
   jq -e '.fitness | type == "number"' "$best" >/dev/null || fail "best fitness $(jq -c .fitness "$best")"
   rows=$(($(wc -l <"$run/history.csv") - 1))
   journaled=$(cat "$run"/evaluations_g*.jsonl | jq -s 'map(select(.evaluated)) | length')
@@ -206,21 +216,36 @@ check() {
   for ((g = 0; g < groups; g++)); do
     [ "$(awk -F, -v g="$g" 'NR > 1 && $2 == g' "$run/history.csv" | wc -l)" -ge 1 ] || fail "no history row from group $g"
     grep -q "swap of group $g joined" "$run/logs/master.log" || fail "group $g never joined the master"
-    for ((i = 0; i < agents; i++)); do [ -s "$run/logs/agent$g.$i.log" ] || fail "no log of step agent$g.$i"; done
+    for ((i = 0; i < agents; i++)); do
+      [ -s "$run/logs/agent$g.$i.log" ] || fail "no log of step agent$g.$i"
+      if [ "$dim" = 13 ]; then [ -s "$run/logs/agent$g.$i.sim.log" ] || fail "no simulator log of step agent$g.$i"; fi
+    done
   done
   grep -q "master exited with 0" "$out" || fail "the batch script did not see the master finish"
   echo "  $run: $evals evaluations, best fitness $(jq .fitness "$best"), $rows history rows"
 }
 
-# 1. A short training.
-submit "$work/run" "$work/job.out"
+# 1. A short gait training, and a benchmark-function one (agents without simulators).
+submit "$work/gait.json" "$work/run" "$work/job.out"
 wait_job COMPLETED
 t_job=$SECONDS
 check "$work/run" "$work/job.out"
+# Submitting a finished run again changes nothing.
+cp "$work/run/best.json" "$work/best_before.json"
+submit "$work/gait.json" "$work/run" "$work/job_again.out"
+wait_job COMPLETED
+grep -q "has finished already" "$work/job_again.out" || fail "a finished run was started again"
+cmp -s "$work/run/best.json" "$work/best_before.json" || fail "submitting a finished run again changed its best.json"
+submit "$work/rastrigin.json" "$work/run_f" "$work/job_f.out"
+wait_job COMPLETED
+check "$work/run_f" "$work/job_f.out"
+t_func=$SECONDS
 
 # 2. A crash: the job is cancelled after the first exchange (every step gets SIGTERM), then
 #    submitted again with the same run directory, which resumes it.
-submit "$work/run2" "$work/job2.out"
+# A longer run, so the cancellation lands well before its end.
+jq '.max_evaluations = 40' "$work/gait.json" >"$work/gait40.json"
+submit "$work/gait40.json" "$work/run2" "$work/job2.out"
 deadline=$((SECONDS + 120))
 until [ -s "$work/run2/exchanges.jsonl" ]; do
   [ "$SECONDS" -lt "$deadline" ] || fail "job $job: no exchange after 120 s"
@@ -229,14 +254,16 @@ until [ -s "$work/run2/exchanges.jsonl" ]; do
 done
 scancel "$job"
 wait_job CANCELLED
+[ "$(jq -r .stopped "$work/run2/master.json")" = interrupted ] ||
+  fail "the cancelled run was not interrupted (master.json stopped: $(jq -c .stopped "$work/run2/master.json"))"
 echo "  job $job cancelled after $(wc -l <"$work/run2/exchanges.jsonl") exchange(s)"
-submit "$work/run2" "$work/job3.out"
+submit "$work/gait40.json" "$work/run2" "$work/job3.out"
 wait_job COMPLETED
 grep -q "resuming the run" "$work/job3.out" || fail "the second submission did not resume"
 grep -q "resumed run" "$work/run2/logs/master.log" || fail "the master did not resume its checkpoint"
 check "$work/run2" "$work/job3.out" resumed
 t_resume=$SECONDS
 
-echo "times: install $((t_installed - t_start)) s, daemons $((t_up - t_installed)) s, job $((t_job - t_up)) s," \
-  "cancel + resume $((t_resume - t_job)) s, total $((SECONDS - t_start)) s"
+echo "times: install $((t_installed - t_start)) s, daemons $((t_up - t_installed)) s, gait job $((t_job - t_up)) s," \
+  "finished-run resubmission + rastrigin job $((t_func - t_job)) s, cancel + resume $((t_resume - t_func)) s, total $((SECONDS - t_start)) s"
 echo "PASSED: single-node Slurm training"
