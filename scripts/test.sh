@@ -8,7 +8,7 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DGAITSWARM_WERROR=ON >/dev/nu
 cmake --build "$build" -j"$(nproc)"
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900
 
-# The Slurm job script on a throw-away single-node Slurm (docs/cluster.md): about 55 s, plus up
+# The Slurm job script on a throw-away single-node Slurm (docs/cluster.md): about 70 s, plus up
 # to a minute to install slurm-wlm and munge on a new machine. Needs root; 77 = skipped.
 if [ "$(id -u)" -eq 0 ]; then scripts/slurm/single-node-test.sh "$build/bin/gaitswarm" || [ $? -eq 77 ]; fi
 

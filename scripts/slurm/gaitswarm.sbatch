@@ -158,6 +158,13 @@ agent_step() {
   if [ -n "$rcss" ]; then
     "$rcss" --agent-port "$sim_agent_port" --server-port "$sim_monitor_port" >"$run/logs/$name.rcssserver3d.log" 2>&1 &
     sim_pid=$!
+    # up once its monitor port accepts a connection (the agent port is left alone: a connection
+    # there would be a robot)
+    local deadline=$((SECONDS + 60))
+    until (exec 3<>"/dev/tcp/127.0.0.1/$sim_monitor_port") 2>/dev/null; do
+      { kill -0 "$sim_pid" 2>/dev/null && [ "$SECONDS" -lt "$deadline" ]; } || { echo "$name: rcssserver3d did not start" >&2; exit 1; }
+      sleep 0.2
+    done
     sim=(--host 127.0.0.1 --port "$sim_agent_port" --monitor-port "$sim_monitor_port")
   elif [ "$physics" != none ]; then
     rm -f "$ports"
@@ -166,7 +173,7 @@ agent_step() {
     sim_pid=$!
     local deadline=$((SECONDS + 60))
     until [ -s "$ports" ] && grep -q monitor_port "$ports"; do
-      kill -0 "$sim_pid" 2>/dev/null && [ "$SECONDS" -lt "$deadline" ] || { echo "$name: the simulator did not start" >&2; exit 1; }
+      { kill -0 "$sim_pid" 2>/dev/null && [ "$SECONDS" -lt "$deadline" ]; } || { echo "$name: the simulator did not start" >&2; exit 1; }
       sleep 0.1
     done
     sim=(--host 127.0.0.1 --port "$(sed 's/.*"agent_port": *\([0-9]*\).*/\1/' "$ports")"

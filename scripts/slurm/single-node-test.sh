@@ -11,7 +11,9 @@
 # proctrack/linuxproc and task/none), starts munged, slurmctld and slurmd, submits the sbatch
 # script (2 groups x 2 agents, 16 evaluations of the F1 10 s episode, fast physics), waits for
 # it and checks best.json, history.csv and the step logs; the same for a rastrigin10 run
-# (agents without simulators); a finished run submitted again must stay as it is; then a gait run is cancelled after
+# (agents without simulators); a finished run submitted again must stay as it is; a gait run
+# through the config's simulator.rcssserver3d (a stand-in wrapper around gaitswarm sim); then a
+# gait run is cancelled after
 # its first exchange and submitted again with the same run directory, which must resume and
 # finish with every evaluation journaled once. Stops the daemons it started on every exit path
 # and prints the time of each phase. GAITSWARM_SLURM_KEEP=1 keeps the temporary directory.
@@ -218,7 +220,10 @@ check() {
     grep -q "swap of group $g joined" "$run/logs/master.log" || fail "group $g never joined the master"
     for ((i = 0; i < agents; i++)); do
       [ -s "$run/logs/agent$g.$i.log" ] || fail "no log of step agent$g.$i"
-      if [ "$dim" = 13 ]; then [ -s "$run/logs/agent$g.$i.sim.log" ] || fail "no simulator log of step agent$g.$i"; fi
+      if [ "$dim" = 13 ]; then
+        [ -s "$run/logs/agent$g.$i.sim.log" ] || [ -s "$run/logs/agent$g.$i.rcssserver3d.log" ] ||
+          fail "no simulator log of step agent$g.$i"
+      fi
     done
   done
   grep -q "master exited with 0" "$out" || fail "the batch script did not see the master finish"
@@ -240,6 +245,18 @@ submit "$work/rastrigin.json" "$work/run_f" "$work/job_f.out"
 wait_job COMPLETED
 check "$work/run_f" "$work/job_f.out"
 t_func=$SECONDS
+
+# The config's simulator.rcssserver3d branch of the script (fixed ports per agent, readiness on
+# the monitor port). rcssserver3d is not packaged for Debian: a wrapper that starts the
+# rcssserver3d-compatible `gaitswarm sim` with the same two options stands in for it.
+printf '#!/bin/sh\nexec "%s" sim --training --physics fast "$@"\n' "$bin" >"$work/rcssserver3d"
+chmod +x "$work/rcssserver3d"
+jq --arg s "$work/rcssserver3d" '.simulator = {"rcssserver3d": $s} | .max_evaluations = 8' "$work/gait.json" >"$work/gait_rcss.json"
+submit "$work/gait_rcss.json" "$work/run_r" "$work/job_r.out"
+wait_job COMPLETED
+check "$work/run_r" "$work/job_r.out"
+grep -q "agent port 31000" "$work/run_r/logs/agent0.0.rcssserver3d.log" || fail "the stand-in server did not get port 31000"
+t_rcss=$SECONDS
 
 # 2. A crash: the job is cancelled after the first exchange (every step gets SIGTERM), then
 #    submitted again with the same run directory, which resumes it.
@@ -265,5 +282,6 @@ check "$work/run2" "$work/job3.out" resumed
 t_resume=$SECONDS
 
 echo "times: install $((t_installed - t_start)) s, daemons $((t_up - t_installed)) s, gait job $((t_job - t_up)) s," \
-  "finished-run resubmission + rastrigin job $((t_func - t_job)) s, cancel + resume $((t_resume - t_func)) s, total $((SECONDS - t_start)) s"
+  "finished-run resubmission + rastrigin job $((t_func - t_job)) s, rcssserver3d branch $((t_rcss - t_func)) s," \
+  "cancel + resume $((t_resume - t_rcss)) s, total $((SECONDS - t_start)) s"
 echo "PASSED: single-node Slurm training"
