@@ -42,6 +42,8 @@ run=$(readlink -m "$2")
 gs=${GAITSWARM:-$(command -v gaitswarm || true)}
 { [ -n "$gs" ] && [ -x "$gs" ]; } || { echo "gaitswarm not found: set GAITSWARM=/path/to/gaitswarm" >&2; exit 2; }
 [ -n "${SLURM_JOB_ID:-}" ] || { echo "not inside a Slurm job: submit with sbatch" >&2; exit 2; }
+# A run being resumed keeps the config it started with.
+if [ -f "$run/master.json" ] && [ -f "$run/config.json" ]; then config="$run/config.json"; fi
 
 # A value of the config (jq, else python3).
 json_get() {
@@ -87,7 +89,8 @@ if [ -f "$run/master.json" ]; then
   stopped=$(grep -o '"stopped":"[^"]*"' "$run/master.json" | cut -d'"' -f4)
   if [ -n "$stopped" ] && [ "$stopped" != interrupted ]; then
     echo "the run in $run has finished already ($stopped); nothing to resume"
-    exit 0
+    [ -f "$run/history.csv" ] || "$gs" history "$run"
+    exit
   fi
   resume=(--resume)
   echo "resuming the run in $run"
