@@ -59,7 +59,7 @@ cleanup() {
     for p in $(ip netns pids "$ns" 2>/dev/null); do kill -KILL "$p" 2>/dev/null; done
     ip netns del "$ns" 2>/dev/null
   done
-  if [ "$rc" -eq 0 ]; then rm -rf "$work"; else echo "kept for inspection: $work"; fi
+  if [ "$rc" -eq 0 ] || [ "$rc" -eq 77 ]; then rm -rf "$work"; else echo "kept for inspection: $work"; fi
   exit "$rc"
 }
 trap cleanup EXIT
