@@ -25,7 +25,7 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-class History : public ::testing::Test {
+class HistoryCommand : public ::testing::Test {
  protected:
   void SetUp() override {
     std::random_device rd;
@@ -55,7 +55,7 @@ class History : public ::testing::Test {
   fs::path dir_, run_;
 };
 
-TEST_F(History, WritesWhatTrainWroteFromTheJournals) {
+TEST_F(HistoryCommand, WritesWhatTrainWroteFromTheJournals) {
   const std::string by_train = slurp(run_ / "history.csv");
   fs::remove(run_ / "history.csv");
   fs::remove(run_ / "config.json");  // the config then comes from best.json, as in a master's --out
@@ -79,7 +79,7 @@ TEST_F(History, WritesWhatTrainWroteFromTheJournals) {
   EXPECT_GE(group_rows[1], 120);
 }
 
-TEST_F(History, RefusesARunWithoutEveryGroupsJournal) {
+TEST_F(HistoryCommand, RefusesARunWithoutEveryGroupsJournal) {
   fs::remove(run_ / "history.csv");
   fs::remove(run_ / "evaluations_g1.jsonl");
   EXPECT_EQ(gaitswarm("history '" + run_.string() + "'", "history.log"), 2);
@@ -87,7 +87,7 @@ TEST_F(History, RefusesARunWithoutEveryGroupsJournal) {
   EXPECT_FALSE(fs::exists(run_ / "history.csv"));
 }
 
-TEST_F(History, RefusesADirectoryWithoutAConfig) {
+TEST_F(HistoryCommand, RefusesADirectoryWithoutAConfig) {
   const fs::path empty = dir_ / "empty";
   fs::create_directories(empty);
   EXPECT_EQ(gaitswarm("history '" + empty.string() + "'", "history.log"), 2);
