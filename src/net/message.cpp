@@ -12,10 +12,10 @@ using nlohmann::json;
 
 namespace {
 
-constexpr std::array<std::string_view, 11> kTypes = {
+constexpr std::array<std::string_view, 12> kTypes = {
     Hello::kType,     Challenge::kType, AuthProof::kType, Welcome::kType,
     Heartbeat::kType, Stop::kType,      Params::kType,    Report::kType,
-    Pool::kType,      Lbest::kType,     Gbest::kType};
+    Pool::kType,      Lbest::kType,     Gbest::kType,     Takeover::kType};
 
 /// Reads the fields of one JSON object strictly. The first error wins; finish() also reports
 /// keys that were never read.
@@ -253,6 +253,10 @@ void to_json(json& j, const Lbest& m) {
 void to_json(json& j, const Gbest& m) {
   j = {{"exchange", m.exchange}, {"source_group", m.source_group}, {"best", m.best}};
 }
+void to_json(json& j, const Takeover& m) {
+  j = {{"iteration", m.iteration}, {"particle", m.particle}, {"seed", m.seed}, {"state", m.state},
+       {"pool", m.pool}};
+}
 
 // ---- from_body -------------------------------------------------------------------------------
 
@@ -341,28 +345,41 @@ std::error_code from_body(const json& b, PoolEntry& m, std::string* detail) {
   m = std::move(r);
   return {};
 }
+
+namespace {
+
+/// Reads `key` as an array of pool entries of one dimension (empty allowed when `allow_empty`).
+void get_members(Fields& f, std::string_view key, std::vector<PoolEntry>& out, bool allow_empty) {
+  const json* members = f.field(key);
+  if (members && !members->is_array()) f.fail(Errc::bad_field, "field \"" + std::string(key) + "\" must be an array");
+  if (!members || !f.ok()) return;
+  if (members->size() > static_cast<std::size_t>(kMaxIndex)) {
+    f.fail(Errc::bad_field, "field \"" + std::string(key) + "\" is too long");
+    return;
+  }
+  for (const auto& e : *members) {
+    PoolEntry pe;
+    std::string d;
+    if (auto ec = from_body(e, pe, &d)) {
+      f.fail(ec, std::string(key) + ": " + d);
+      return;
+    }
+    if (!out.empty() && pe.position.size() != out.front().position.size()) {
+      f.fail(Errc::bad_field, std::string(key) + " have different dimensions");
+      return;
+    }
+    out.push_back(std::move(pe));
+  }
+  if (!allow_empty && out.empty()) f.fail(Errc::bad_field, "field \"" + std::string(key) + "\" is empty");
+}
+
+}  // namespace
+
 std::error_code from_body(const json& b, Pool& m, std::string* detail) {
   Fields f(b, "pool");
   Pool r;
   f.get("iteration", r.iteration);
-  const json* members = f.field("members");
-  if (members && !members->is_array()) f.fail(Errc::bad_field, "field \"members\" must be an array");
-  if (members && f.ok()) {
-    for (const auto& e : *members) {
-      PoolEntry pe;
-      std::string d;
-      if (auto ec = from_body(e, pe, &d)) {
-        f.fail(ec, "members: " + d);
-        break;
-      }
-      if (!r.members.empty() && pe.position.size() != r.members.front().position.size()) {
-        f.fail(Errc::bad_field, "members have different dimensions");
-        break;
-      }
-      r.members.push_back(std::move(pe));
-    }
-    if (f.ok() && r.members.empty()) f.fail(Errc::bad_field, "field \"members\" is empty");
-  }
+  get_members(f, "members", r.members, false);
   if (auto ec = f.finish(detail)) return ec;
   m = std::move(r);
   return {};
@@ -384,6 +401,23 @@ std::error_code from_body(const json& b, Gbest& m, std::string* detail) {
   f.get("exchange", r.exchange);
   f.get("source_group", r.source_group, 0, kMaxIndex);
   f.get("best", r.best);
+  if (auto ec = f.finish(detail)) return ec;
+  m = std::move(r);
+  return {};
+}
+
+std::error_code from_body(const json& b, Takeover& m, std::string* detail) {
+  Fields f(b, "takeover");
+  Takeover r;
+  f.get("iteration", r.iteration);
+  f.get("particle", r.particle, 0, kMaxIndex);
+  f.get("seed", r.seed);
+  f.get_object("state", r.state, true);
+  get_members(f, "pool", r.pool, true);
+  if (f.ok() && (r.iteration == 0) != r.state.is_null())
+    f.fail(Errc::bad_field, "field \"state\" must be null exactly at iteration 0");
+  if (f.ok() && (r.iteration == 0) != r.pool.empty())
+    f.fail(Errc::bad_field, "field \"pool\" must be empty exactly at iteration 0");
   if (auto ec = f.finish(detail)) return ec;
   m = std::move(r);
   return {};

@@ -112,6 +112,22 @@ struct PoolEntry {
   std::int64_t origin = -1;  ///< global particle id that found it, -1 unknown
 };
 
+/// Swap -> an agent that has reported the iteration in progress: evaluate another agent's
+/// particle whose report is overdue (straggler deadline, docs/training.md). The receiver steps
+/// the particle exactly as its owner would (same `seed`, same pool), evaluates it, answers with
+/// a `report` whose `particle` is the borrowed one, and leaves its own particle untouched.
+/// `state` is the particle's last reported state and `pool` the members of pool{iteration};
+/// both are empty (null, []) exactly at iteration 0, where the particle is initialised from
+/// `seed` instead.
+struct Takeover {
+  static constexpr std::string_view kType = "takeover";
+  std::uint64_t iteration = 0;
+  int particle = 0;
+  std::uint64_t seed = 0;
+  nlohmann::json state = nullptr;  ///< object, or null at iteration 0
+  std::vector<PoolEntry> pool;     ///< empty at iteration 0
+};
+
 /// Swap -> agents: the local pool for the next iteration (Algorithm 3 line 15).
 struct Pool {
   static constexpr std::string_view kType = "pool";
@@ -148,6 +164,7 @@ void to_json(nlohmann::json& j, const PoolEntry& m);
 void to_json(nlohmann::json& j, const Pool& m);
 void to_json(nlohmann::json& j, const Lbest& m);
 void to_json(nlohmann::json& j, const Gbest& m);
+void to_json(nlohmann::json& j, const Takeover& m);
 
 /// Strict body decoders; return bad_field / non_finite with `detail`.
 std::error_code from_body(const nlohmann::json& b, Hello& m, std::string* detail);
@@ -162,6 +179,7 @@ std::error_code from_body(const nlohmann::json& b, PoolEntry& m, std::string* de
 std::error_code from_body(const nlohmann::json& b, Pool& m, std::string* detail);
 std::error_code from_body(const nlohmann::json& b, Lbest& m, std::string* detail);
 std::error_code from_body(const nlohmann::json& b, Gbest& m, std::string* detail);
+std::error_code from_body(const nlohmann::json& b, Takeover& m, std::string* detail);
 
 /// Wraps a typed message into an envelope of run `run`.
 template <class M>
