@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/common/log.hpp"
@@ -103,6 +104,11 @@ std::error_code Agent::on_message(const net::Envelope& e) {
     if (auto ec = net::decode(e, p, &detail)) return ec;
     return on_pool(p);
   }
+  if (e.type == net::Takeover::kType) {
+    net::Takeover t;
+    if (auto ec = net::decode(e, t, &detail)) return ec;
+    return on_takeover(t);
+  }
   if (e.type == net::Stop::kType) {
     logger("agent")->info("stop from swap");
     finish(0);
@@ -125,22 +131,18 @@ std::error_code Agent::on_params(const net::Params& p) {
     group_ = p.group;
     slot_ = p.particle;
     seed_ = p.seed;
-    const auto k = static_cast<std::size_t>(config_->agents_per_group());
     if (p.state.is_null() && pending_ && pending_->iteration == 0) {
       send_report(*pending_);  // the swap restarted before it got our first report
     } else if (p.state.is_null()) {
-      Rng rng(derive_seed(seed_, 0));
-      particle_ = pso::make_particle(static_cast<std::size_t>(slot_), k, backend_->box(), backend_->init_box(),
-                                     config_->run.clpso, rng, std::int64_t{group_} * static_cast<std::int64_t>(k) + slot_);
-      if (group_ == 0 && slot_ == 0) {
-        if (auto start = backend_->start_point(); start && start->size() == particle_->position.size() &&
-                                                  backend_->box().contains(*start))
-          particle_->position = *start;
-      }
+      particle_ = initial_particle(slot_, seed_);
       if (!evaluating_) evaluate(0);
     } else {
-      particle_ = p.state.get<pso::Particle>();
-      if (particle_->slot != static_cast<std::size_t>(slot_)) return net::Errc::bad_field;
+      auto state = p.state.get<pso::Particle>();
+      if (state.slot != static_cast<std::size_t>(slot_)) return net::Errc::bad_field;
+      // The swap's state of our particle wins (a reconnect, or another agent continued it while
+      // we were late): an evaluation still in flight for the old state is dropped.
+      particle_ = std::move(state);
+      ++epoch_;
     }
   } catch (const std::exception& ex) {
     logger("agent")->error("cannot use the run parameters: {}", ex.what());
@@ -155,7 +157,11 @@ std::error_code Agent::on_pool(const net::Pool& p) {
     send_report(*pending_);  // the swap lost it (restart): re-send, do not recompute
     return {};
   }
-  if (evaluating_) return {};
+  if (evaluating_) {
+    deferred_pool_ = p;  // run once the evaluation in flight is finished or dropped
+    return {};
+  }
+
   const auto entries = to_entries(p);
   if (entries.size() != static_cast<std::size_t>(config_->agents_per_group())) return net::Errc::bad_field;
   try {
@@ -175,22 +181,138 @@ std::error_code Agent::on_pool(const net::Pool& p) {
   return {};
 }
 
+pso::Particle Agent::initial_particle(int slot, std::uint64_t seed) const {
+  const auto k = static_cast<std::size_t>(config_->agents_per_group());
+  Rng rng(derive_seed(seed, 0));
+  auto p = pso::make_particle(static_cast<std::size_t>(slot), k, backend_->box(), backend_->init_box(),
+                              config_->run.clpso, rng, std::int64_t{group_} * static_cast<std::int64_t>(k) + slot);
+  if (group_ == 0 && slot == 0) {
+    if (auto start = backend_->start_point(); start && start->size() == p.position.size() &&
+                                              backend_->box().contains(*start))
+      p.position = *start;
+  }
+  return p;
+}
+
+std::error_code Agent::on_takeover(const net::Takeover& t) {
+  if (!config_ || !backend_ || !particle_) return net::Errc::unexpected_message;
+  const auto k = static_cast<std::size_t>(config_->agents_per_group());
+  if (t.particle >= config_->agents_per_group() || t.particle == slot_) return net::Errc::bad_field;
+  auto p = std::make_shared<pso::Particle>();
+  try {
+    if (t.state.is_null()) {
+      *p = initial_particle(t.particle, t.seed);
+    } else {
+      *p = t.state.get<pso::Particle>();
+      const auto entries = to_entries(net::Pool{t.iteration, t.pool});
+      if (p->slot != static_cast<std::size_t>(t.particle) || entries.size() != k ||
+          p->position.size() != particle_->position.size())
+        return net::Errc::bad_field;
+      // Exactly what the owner does on pool{iteration} (on_pool): same pool, same seed.
+      pso::adopt_pool(*p, entries);
+      const double w = pso::inertia_weight(config_->run.clpso, static_cast<std::int64_t>(t.iteration),
+                                           config_->max_iterations());
+      Rng rng(derive_seed(t.seed, t.iteration));
+      if (!pso::step(*p, entries, backend_->box(), config_->run.clpso, w, rng)) {
+        pso::skip_evaluation(*p);
+        net::Report r;
+        r.iteration = t.iteration;
+        r.particle = t.particle;
+        r.position = p->position;
+        r.cost = p->pbest_cost;
+        r.evaluated = false;
+        r.state = *p;
+        send_report(r);
+        return {};
+      }
+    }
+  } catch (const std::exception& ex) {
+    logger("agent")->error("cannot continue particle {}: {}", t.particle, ex.what());
+    return net::Errc::bad_field;
+  }
+  logger("agent")->warn("group {}: evaluating particle {} of iteration {} for its overdue agent (own particle {})",
+                        group_, t.particle, t.iteration, slot_);
+  evaluate_borrowed(std::move(p), t.iteration, t.seed);
+  return {};
+}
+
+Evaluation Agent::timed_evaluate(const pso::Point& x, std::uint64_t seed, double& seconds) {
+  const auto t0 = Clock::now();
+  Evaluation e = backend_->evaluate(x, seed);
+  if (opt_.slowdown > 1.0) {
+    const auto took = Clock::now() - t0;
+    std::this_thread::sleep_for(std::chrono::duration_cast<Clock::duration>(took * (opt_.slowdown - 1.0)));
+  }
+  seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return e;
+}
+
+void Agent::evaluate_borrowed(std::shared_ptr<pso::Particle> p, std::uint64_t iteration, std::uint64_t seed) {
+  auto job = [this, p, iteration, eval_seed = derive_seed(seed, iteration, 1), alive = alive_] {
+    try {
+      double secs = 0.0;
+      Evaluation e = timed_evaluate(p->position, eval_seed, secs);
+      asio::post(io_, [this, alive, p, iteration, e = std::move(e), secs]() mutable {
+        if (!*alive || finished_) return;
+        if (!std::isfinite(e.cost)) e.cost = std::numeric_limits<double>::max();
+        pso::report_cost(*p, e.cost);
+        ++evaluations_;
+        net::Report r;
+        r.iteration = iteration;
+        r.particle = static_cast<int>(p->slot);
+        r.position = p->position;
+        r.cost = e.cost;
+        r.evaluated = true;
+        for (auto& [k, v] : e.metrics)
+          if (std::isfinite(v)) r.metrics.emplace(k, v);
+        r.eval_seconds = secs;
+        r.state = *p;
+        send_report(r);
+      });
+    } catch (const std::exception& ex) {
+      const std::string what = ex.what();
+      asio::post(io_, [alive, p, what] {
+        // Not retried here: the swap hands the particle on again after its deadline.
+        if (*alive) logger("agent")->error("evaluation of borrowed particle {} failed: {}", p->slot, what);
+      });
+    }
+  };
+  if (worker_) {
+    asio::post(*worker_, std::move(job));
+  } else {
+    job();
+  }
+}
+
+void Agent::run_deferred_pool() {
+  if (!deferred_pool_ || evaluating_ || finished_) return;
+  const net::Pool p = std::move(*deferred_pool_);
+  deferred_pool_.reset();
+  if (pending_ && p.iteration < pending_->iteration) return;  // older than what we reported
+  if (auto ec = on_pool(p)) logger("agent")->error("pool {} not usable: {}", p.iteration, ec.message());
+}
+
 void Agent::evaluate(std::uint64_t iteration) {
   evaluating_ = true;
   const pso::Point x = particle_->position;
   const std::uint64_t seed = derive_seed(seed_, iteration, 1);
-  auto job = [this, x, seed, iteration, alive = alive_] {
-    const auto t0 = Clock::now();
+  const std::uint64_t epoch = epoch_;
+  auto job = [this, x, seed, iteration, epoch, alive = alive_] {
     try {
-      Evaluation e = backend_->evaluate(x, seed);
-      const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
-      asio::post(io_, [this, alive, iteration, x, e = std::move(e), secs]() mutable {
-        if (*alive) finish_evaluation(iteration, x, std::move(e), secs);
+      double secs = 0.0;
+      Evaluation e = timed_evaluate(x, seed, secs);
+      asio::post(io_, [this, alive, iteration, epoch, x, e = std::move(e), secs]() mutable {
+        if (*alive) finish_evaluation(iteration, epoch, x, std::move(e), secs);
       });
     } catch (const std::exception& ex) {
       const std::string what = ex.what();
-      asio::post(io_, [this, alive, iteration, what] {
+      asio::post(io_, [this, alive, iteration, epoch, what] {
         if (!*alive) return;
+        if (epoch != epoch_) {  // the particle was replaced meanwhile: this evaluation is moot
+          evaluating_ = false;
+          eval_failures_ = 0;
+          return run_deferred_pool();
+        }
         // An evaluation that keeps failing (a reset that never takes, a simulator that stays
         // away) is given up after kMaxEvalAttempts: the particle keeps its pbest, the report
         // says "not evaluated", and the run goes on instead of waiting forever.
@@ -205,8 +327,14 @@ void Agent::evaluate(std::uint64_t iteration) {
         }
         logger("agent")->error("evaluation failed ({}); retrying in 1 s", what);
         auto t = std::make_shared<asio::steady_timer>(io_, std::chrono::seconds(1));
-        t->async_wait([this, alive, t, iteration](boost::system::error_code ec) {
-          if (!ec && *alive && !finished_) evaluate(iteration);
+        t->async_wait([this, alive, t, iteration, epoch](boost::system::error_code ec) {
+          if (ec || !*alive || finished_) return;
+          if (epoch != epoch_) {
+            evaluating_ = false;
+            eval_failures_ = 0;
+            return run_deferred_pool();
+          }
+          evaluate(iteration);
         });
       });
     }
@@ -218,10 +346,14 @@ void Agent::evaluate(std::uint64_t iteration) {
   }
 }
 
-void Agent::finish_evaluation(std::uint64_t iteration, const pso::Point& x, Evaluation e, double seconds) {
+void Agent::finish_evaluation(std::uint64_t iteration, std::uint64_t epoch, const pso::Point& x, Evaluation e,
+                              double seconds) {
   evaluating_ = false;
   eval_failures_ = 0;
-  if (finished_ || !particle_ || particle_->position != x) return;  // replaced meanwhile
+  if (finished_ || !particle_ || epoch != epoch_ || particle_->position != x) {
+    logger("agent")->info("particle {}: result of iteration {} dropped (the swap sent a newer state)", slot_, iteration);
+    return run_deferred_pool();  // replaced meanwhile
+  }
   if (!std::isfinite(e.cost)) {
     logger("agent")->warn("backend returned a non-finite cost; counted as the worst cost");
     e.cost = std::numeric_limits<double>::max();
@@ -240,6 +372,7 @@ void Agent::finish_evaluation(std::uint64_t iteration, const pso::Point& x, Eval
   r.state = *particle_;
   pending_ = r;
   send_report(r);
+  run_deferred_pool();
 }
 
 void Agent::report_skipped(std::uint64_t iteration) {
@@ -253,6 +386,7 @@ void Agent::report_skipped(std::uint64_t iteration) {
   r.state = *particle_;
   pending_ = r;
   send_report(r);
+  run_deferred_pool();
 }
 
 void Agent::send_report(const net::Report& r) {

@@ -12,6 +12,7 @@ struct AgentArgs {
   std::string swap, token_file;
   agent_client::SimulatorEndpoint sim;
   double retry_s = 30.0;
+  double slowdown = 1.0;
 };
 }  // namespace
 
@@ -24,11 +25,16 @@ void add_agent(CLI::App& app, int& exit_code) {
   sub->add_option("--monitor-port", a->sim.monitor_port, "simulator monitor/trainer port")->capture_default_str();
   sub->add_option("--retry", a->retry_s, "seconds to keep reconnecting to the swap")->capture_default_str();
   sub->add_option("--token-file", a->token_file, "shared secret file (else $GAITSWARM_TOKEN)");
+  sub->add_option("--slowdown", a->slowdown,
+                  "fault injection: make every evaluation take F times its real duration (1 = off)")
+      ->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
   sub->callback([a, &exit_code] {
     agent_client::AgentOptions o;
     std::tie(o.swap_host, o.swap_port) = net::parse_host_port(a->swap, "--swap");
     o.sim = a->sim;
     o.retry_s = a->retry_s;
+    o.slowdown = a->slowdown;
     net::asio::io_context io;
     net::asio::signal_set signals(io, SIGINT, SIGTERM);
     bool finished = false;

@@ -7,6 +7,11 @@
 /// whole particle state, receives the Local Pool and steps (Eq. 21). A completed evaluation the
 /// swap did not acknowledge is re-sent after a reconnect instead of being recomputed.
 /// Reconnects for `retry_s`; exits on a `stop` message.
+///
+/// Stragglers: on a `takeover` the agent evaluates another particle of its group (whose owner
+/// is overdue) from that particle's state, pool and seed, reports it under that particle's
+/// index and keeps its own particle as it was. An owner that gets a newer state of its own
+/// particle (`params` sent after a takeover) drops whatever it was evaluating for the old one.
 
 #include <chrono>
 #include <functional>
@@ -31,6 +36,9 @@ struct AgentOptions {
   /// Evaluate on the io thread instead of a worker thread (in-process benchmarks with many
   /// agents and a cheap function).
   bool inline_evaluation = false;
+  /// Fault injection (tests, `gaitswarm agent --slowdown`): every evaluation takes this many
+  /// times its real duration (the worker sleeps for the rest). 1 = off.
+  double slowdown = 1.0;
 };
 
 class Agent {
@@ -55,8 +63,18 @@ class Agent {
   std::error_code on_message(const net::Envelope& e);
   std::error_code on_params(const net::Params& p);
   std::error_code on_pool(const net::Pool& p);
+  std::error_code on_takeover(const net::Takeover& t);
+  /// Particle `slot` at iteration 0 as its owner creates it from its seed.
+  pso::Particle initial_particle(int slot, std::uint64_t seed) const;
   void evaluate(std::uint64_t iteration);
-  void finish_evaluation(std::uint64_t iteration, const pso::Point& x, Evaluation e, double seconds);
+  void finish_evaluation(std::uint64_t iteration, std::uint64_t epoch, const pso::Point& x, Evaluation e,
+                         double seconds);
+  /// Evaluates a borrowed particle (takeover) and reports it; the own particle is not touched.
+  void evaluate_borrowed(std::shared_ptr<pso::Particle> p, std::uint64_t iteration, std::uint64_t seed);
+  /// Backend evaluation on the worker thread, with the fault-injection slowdown.
+  Evaluation timed_evaluate(const pso::Point& x, std::uint64_t seed, double& seconds);
+  /// Runs a pool that arrived while an evaluation was in flight.
+  void run_deferred_pool();
   void send_report(const net::Report& r);
   /// Reports the current iteration as not evaluated (pbest kept).
   void report_skipped(std::uint64_t iteration);
@@ -77,6 +95,8 @@ class Agent {
   std::uint64_t seed_ = 0;
   std::optional<net::Report> pending_;  // last completed report (re-sent after a reconnect)
   bool evaluating_ = false;
+  std::uint64_t epoch_ = 0;                 ///< bumped whenever particle_ is replaced by the swap
+  std::optional<net::Pool> deferred_pool_;  ///< newest pool received while evaluating
   int eval_failures_ = 0;  ///< consecutive failed attempts of the current evaluation
   bool finished_ = false;
   std::uint64_t evaluations_ = 0;
