@@ -28,6 +28,7 @@ TrainConfig parse_train_config(const nlohmann::json& j, const std::string& sourc
     }
     d.read("wall_time_s", c.distributed.wall_time_s, 0.0, 1e7);
     d.read("retry_s", c.distributed.retry_s, 1.0, 86400.0);
+    d.read("straggler_deadline_s", c.distributed.straggler_deadline_s, 0.0, 86400.0);
     d.finish();
     rest.erase("distributed");
   }

@@ -1,5 +1,6 @@
 #include "gaitswarm/slave_swap/swap.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "gaitswarm/common/error.hpp"
@@ -23,10 +24,19 @@ pso::PbestEntry from_wire(const net::PoolEntry& e) { return {e.position, e.cost,
 Clock::time_point deadline_after(double s) {
   return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
 }
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Straggler deadline (docs/training.md, "Stragglers").
+constexpr double kVacantGrace = 0.1;          ///< s a slot without an agent waits before it is handed on
+constexpr double kAutoFactor = 4.0;           ///< automatic deadline = kAutoFactor x median evaluation time
+constexpr double kAutoMinimum = 1.0;          ///< ... but at least this many seconds
+constexpr double kAutoBeforeMeasured = 30.0;  ///< ... and this until the group has measured K evaluations
+constexpr std::size_t kEvalTimesKept = 64;
+constexpr auto kStragglerTick = std::chrono::milliseconds(20);
 }  // namespace
 
 SwapDaemon::SwapDaemon(asio::io_context& io, SwapOptions options, net::Token token)
-    : io_(io), opt_(std::move(options)), token_(std::move(token)), retry_timer_(io),
+    : io_(io), opt_(std::move(options)), token_(std::move(token)), retry_timer_(io), straggler_timer_(io),
       alive_(std::make_shared<bool>(true)) {
   const std::string g = std::to_string(opt_.group);
   checkpoint_file_ = opt_.state_dir / ("swap_g" + g + ".json");
@@ -44,6 +54,7 @@ void SwapDaemon::start(std::function<void(int)> on_finished) {
   if (!run_id_.empty()) listen(run_id_);
   retry_deadline_ = deadline_after(opt_.retry_s);
   connect_master();
+  schedule_straggler_check();
 }
 
 void SwapDaemon::stop() { finish(0); }
@@ -52,6 +63,7 @@ void SwapDaemon::finish(int code) {
   if (finished_) return;
   finished_ = true;
   retry_timer_.cancel();
+  straggler_timer_.cancel();
   if (listener_) listener_->close();
   for (auto* list : {&agents_, &waiting_}) {
     for (auto& s : *list) {
@@ -62,7 +74,8 @@ void SwapDaemon::finish(int code) {
     }
   }
   if (master_) master_->close_after_flush();
-  log()->info("group {}: finished after {} iterations, {} evaluations", opt_.group, iteration_, evaluations_);
+  log()->info("group {}: finished after {} iterations, {} evaluations, {} particles continued by another agent",
+              opt_.group, iteration_, evaluations_, takeovers_);
   if (on_finished_) on_finished_(code);
 }
 
@@ -160,6 +173,10 @@ void SwapDaemon::configure(const net::Params& p) {
   states_.assign(k, json(nullptr));
   reported_.assign(k, false);
   agents_.assign(k, nullptr);
+  lent_to_.assign(k, {});
+  lent_at_.assign(k, std::nullopt);
+  taken_over_.assign(k, std::nullopt);
+  iteration_started_ = Clock::now();
   iteration_ = 0;
   phase_ = Phase::evaluating;
   journal_ = std::make_unique<agent_client::Journal>(journal_file_);
@@ -212,18 +229,22 @@ void SwapDaemon::on_agent_ready(const std::shared_ptr<net::Session>& s) {
   assign_slot(s);
 }
 
+net::Params SwapDaemon::params_for(std::size_t slot) const {
+  net::Params p;
+  p.config = params_config_;
+  p.group = opt_.group;
+  p.particle = static_cast<int>(slot);
+  p.seed = agent_client::derive_seed(seed_, slot);
+  p.state = states_[slot];
+  return p;
+}
+
 void SwapDaemon::assign_slot(const std::shared_ptr<net::Session>& s) {
   std::erase_if(waiting_, [](const auto& w) { return w->closed(); });
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     if (agents_[i] && !agents_[i]->closed()) continue;
     agents_[i] = s;
-    net::Params p;
-    p.config = params_config_;
-    p.group = opt_.group;
-    p.particle = static_cast<int>(i);
-    p.seed = agent_client::derive_seed(seed_, i);
-    p.state = states_[i];
-    s->send(p);
+    s->send(params_for(i));
     if (!states_[i].is_null() && !reported_[i] && phase_ == Phase::evaluating && last_pool_) s->send(*last_pool_);
     log()->info("group {}: agent {} has slot {}", opt_.group, s->peer().address, i);
     return;
@@ -240,14 +261,22 @@ std::error_code SwapDaemon::on_agent_message(const std::shared_ptr<net::Session>
     log()->warn("group {}: bad message from {}: {}", opt_.group, s->peer().address, detail);
     return ec;
   }
-  std::size_t slot = agents_.size();
-  for (std::size_t i = 0; i < agents_.size(); ++i)
-    if (agents_[i] == s) slot = i;
-  if (slot == agents_.size() || r.particle != static_cast<int>(slot)) return net::Errc::unexpected_message;
+  if (std::find(agents_.begin(), agents_.end(), s) == agents_.end()) return net::Errc::unexpected_message;
+  if (r.particle < 0 || static_cast<std::size_t>(r.particle) >= agents_.size()) return net::Errc::bad_field;
+  const auto slot = static_cast<std::size_t>(r.particle);
+  const bool owner = agents_[slot] == s;
+  const bool helper = std::any_of(lent_to_[slot].begin(), lent_to_[slot].end(),
+                                  [&](const auto& w) { return w.lock() == s; });
   if (phase_ != Phase::evaluating || r.iteration != iteration_ || reported_[slot]) {
-    if (r.iteration <= iteration_) return {};  // duplicate after a reconnect: already counted
+    if (r.iteration <= iteration_) {  // a re-send after a reconnect, or the loser of a takeover
+      if (taken_over_[slot] == r.iteration)
+        log()->warn("group {}: late report of particle {} iteration {} from {} ignored (already continued)",
+                    opt_.group, slot, r.iteration, s->peer().address);
+      return {};
+    }
     return net::Errc::bad_field;
   }
+  if (!owner && !helper) return net::Errc::unexpected_message;
   try {
     const auto p = r.state.get<pso::Particle>();
     const std::size_t dim = lp_->entries().front().position.empty() ? r.position.size()
@@ -261,6 +290,11 @@ std::error_code SwapDaemon::on_agent_message(const std::shared_ptr<net::Session>
                {"particle", slot},        {"iteration", r.iteration}, {"cost", r.cost},
                {"evaluated", r.evaluated}, {"position", r.position}, {"metrics", r.metrics},
                {"eval_seconds", r.eval_seconds}, {"state", r.state}};
+  if (!owner) {
+    line["takeover"] = true;  // evaluated by another agent of the group in the owner's place
+    log()->warn("group {}: particle {} iteration {} continued by {} (cost {})", opt_.group, slot, r.iteration,
+                s->peer().address, r.cost);
+  }
   apply_report(slot, line, true);
   return {};
 }
@@ -270,13 +304,26 @@ void SwapDaemon::apply_report(std::size_t slot, const json& line, bool journal) 
   states_[slot] = line.at("state");
   lp_->update(slot, states_[slot].get<pso::Particle>().pbest_entry());
   reported_[slot] = true;
-  if (line.at("evaluated").get<bool>()) ++evaluations_;
+  if (line.at("evaluated").get<bool>()) {
+    ++evaluations_;
+    eval_times_.push_back(line.at("eval_seconds").get<double>());
+    if (eval_times_.size() > kEvalTimesKept) eval_times_.pop_front();
+  }
+  if (line.value("takeover", false)) {
+    ++takeovers_;
+    taken_over_[slot] = line.at("iteration").get<std::uint64_t>();
+    // Resynchronise the late owner before it sees the next pool: it drops its stale work and
+    // continues from this state, so the particle is never advanced twice or from an old state.
+    if (agents_[slot] && agents_[slot]->ready()) agents_[slot]->send(params_for(slot));
+  }
   if (std::all_of(reported_.begin(), reported_.end(), [](bool b) { return b; })) complete_iteration();
 }
 
 void SwapDaemon::complete_iteration() {
   ++iteration_;
   std::fill(reported_.begin(), reported_.end(), false);
+  for (auto& l : lent_to_) l.clear();
+  std::fill(lent_at_.begin(), lent_at_.end(), std::nullopt);
   const auto d = static_cast<std::int64_t>(iteration_);
   if (pso::is_exchange_iteration(d, config_->exchange_period())) {
     const auto lb = lp_->lbest();
@@ -300,6 +347,7 @@ void SwapDaemon::begin_iteration() {
   for (const auto& e : lp_->entries()) pool.members.push_back(to_wire(e));
   last_pool_ = pool;
   phase_ = Phase::evaluating;
+  iteration_started_ = Clock::now();
   checkpoint();
   for (auto& a : agents_)
     if (a && a->ready()) a->send(pool);
@@ -352,6 +400,10 @@ void SwapDaemon::load_checkpoint() {
   const std::size_t k = states_.size();
   reported_.assign(k, false);
   agents_.assign(k, nullptr);
+  lent_to_.assign(k, {});
+  lent_at_.assign(k, std::nullopt);
+  taken_over_.assign(k, std::nullopt);
+  iteration_started_ = Clock::now();
   // Reports journaled after the checkpoint belong to the iteration in progress: re-apply them.
   std::size_t replayed = 0;
   for (const auto& line : agent_client::Journal::read(journal_file_)) {
@@ -365,6 +417,69 @@ void SwapDaemon::load_checkpoint() {
   journal_ = std::make_unique<agent_client::Journal>(journal_file_);
   log()->info("group {}: resumed run {} at iteration {} ({} evaluations, {} replayed from the journal)",
               opt_.group, run_id_, iteration_, evaluations_, replayed);
+}
+
+// ---- stragglers -------------------------------------------------------------------------------
+
+void SwapDaemon::schedule_straggler_check() {
+  if (finished_) return;
+  straggler_timer_.expires_after(kStragglerTick);
+  straggler_timer_.async_wait([this, alive = alive_](boost::system::error_code ec) {
+    if (ec || !*alive || finished_) return;
+    check_stragglers();
+    schedule_straggler_check();
+  });
+}
+
+double SwapDaemon::straggler_deadline_s() const {
+  if (config_->distributed.straggler_deadline_s > 0.0) return config_->distributed.straggler_deadline_s;
+  if (eval_times_.size() < reported_.size()) return kAutoBeforeMeasured;
+  std::vector<double> t(eval_times_.begin(), eval_times_.end());
+  std::nth_element(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(t.size() / 2), t.end());
+  return std::max(kAutoMinimum, kAutoFactor * t[t.size() / 2]);
+}
+
+std::optional<std::size_t> SwapDaemon::free_helper() const {
+  for (std::size_t j = 0; j < agents_.size(); ++j) {
+    if (!reported_[j] || !agents_[j] || !agents_[j]->ready()) continue;
+    bool busy = false;  // still evaluating a particle it was handed (and that is still missing)
+    for (std::size_t i = 0; i < agents_.size() && !busy; ++i)
+      if (!reported_[i] && !lent_to_[i].empty() && lent_to_[i].back().lock() == agents_[j]) busy = true;
+    if (!busy) return j;
+  }
+  return std::nullopt;
+}
+
+void SwapDaemon::check_stragglers() {
+  if (!config_ || phase_ != Phase::evaluating || reported_.size() < 2) return;
+  if (iteration_ > 0 && (!last_pool_ || last_pool_->iteration != iteration_)) return;
+  const double deadline = straggler_deadline_s();
+  const double waited = seconds_since(iteration_started_);
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    if (reported_[i]) continue;
+    // A slot without an agent is handed on after a short grace, except at iteration 0, where
+    // agents are still starting up.
+    const bool vacant = (!agents_[i] || !agents_[i]->ready()) && iteration_ > 0;
+    if (waited < (vacant ? std::min(kVacantGrace, deadline) : deadline)) continue;
+    // Already handed on, and that agent is alive and not overdue itself: let it finish.
+    if (lent_at_[i] && !lent_to_[i].empty() && lent_to_[i].back().lock() && seconds_since(*lent_at_[i]) < deadline)
+      continue;
+    const auto j = free_helper();
+    if (!j) return;  // everybody busy: next tick
+    net::Takeover t;
+    t.iteration = iteration_;
+    t.particle = static_cast<int>(i);
+    t.seed = agent_client::derive_seed(seed_, i);
+    t.state = states_[i];
+    if (iteration_ > 0) t.pool = last_pool_->members;
+    agents_[*j]->send(t);
+    lent_to_[i].push_back(agents_[*j]);
+    lent_at_[i] = Clock::now();
+    log()->warn("group {}: particle {} overdue in iteration {} ({:.2f} s, deadline {:.2f} s, agent {}); "
+                "handed to {} (particle {})",
+                opt_.group, i, iteration_, waited, vacant ? std::min(kVacantGrace, deadline) : deadline,
+                agents_[i] && agents_[i]->ready() ? agents_[i]->peer().address : "gone", agents_[*j]->peer().address, *j);
+  }
 }
 
 }  // namespace gaitswarm::slave_swap

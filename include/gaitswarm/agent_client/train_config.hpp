@@ -8,7 +8,9 @@
 ///     "eval_cost_ms": 0,      // artificial CPU cost added to every evaluation [0, 60000] ms
 ///     "target_cost": -1e300,  // stop when the best cost <= this (optional)
 ///     "wall_time_s": 0,       // stop after this wall time, 0 = no limit [0, 1e7] s
-///     "retry_s": 30           // how long a daemon keeps reconnecting to its upstream [1, 86400] s
+///     "retry_s": 30,          // how long a daemon keeps reconnecting to its upstream [1, 86400] s
+///     "straggler_deadline_s": 0 // a report overdue this long is evaluated by another agent of
+///                             // the group; 0 = automatic (4 x median evaluation time, >= 1 s) [0, 86400] s
 ///   }
 ///
 /// Gait runs also read an optional "simulator" section (used by `gaitswarm train`, which starts
@@ -38,6 +40,9 @@ struct DistributedOptions {
   std::optional<double> target_cost;  ///< stop criterion on the best cost (lower is better)
   double wall_time_s = 0.0;           ///< stop criterion on wall time; 0 = none
   double retry_s = 30.0;              ///< reconnect window towards the upstream daemon
+  /// How long the swap waits for a particle's report before another agent of the group
+  /// evaluates that particle in its place (docs/training.md, "Stragglers"); 0 = automatic.
+  double straggler_deadline_s = 0.0;
 };
 
 struct SimulatorOptions {

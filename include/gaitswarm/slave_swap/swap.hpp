@@ -10,7 +10,15 @@
 /// state (pool, particle states, iteration, pending exchange) is written atomically to
 /// `swap_g<G>.json` at every iteration and exchange. `resume` reloads both, so after kill -9 no
 /// completed evaluation is lost or repeated.
+///
+/// Stragglers: a particle whose report is overdue (its agent is slow, stopped, disconnected or
+/// dead) for longer than `distributed.straggler_deadline_s` is handed (`takeover`) with its last
+/// state and the current pool to an agent that has already reported this iteration; the first
+/// report of the particle counts, a later one is ignored, and the late owner gets the new state
+/// of its particle (`params`) before the next pool. A slot without a connected agent is handed
+/// on after a short grace (kVacantGrace) instead of the whole deadline.
 
+#include <deque>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -65,6 +73,8 @@ class SwapDaemon {
   void configure(const net::Params& p);
   void on_agent_ready(const std::shared_ptr<net::Session>& s);
   void assign_slot(const std::shared_ptr<net::Session>& s);
+  /// The `params` of slot `slot` (with its last state).
+  net::Params params_for(std::size_t slot) const;
   std::error_code on_agent_message(const std::shared_ptr<net::Session>& s, const net::Envelope& e);
   /// Applies one report (validated); `journal` false when replaying.
   void apply_report(std::size_t slot, const nlohmann::json& line, bool journal);
@@ -74,6 +84,13 @@ class SwapDaemon {
   void checkpoint();
   void load_checkpoint();
   void finish(int code);
+  /// Straggler deadline: a timer tick hands overdue particles to agents that are done.
+  void schedule_straggler_check();
+  void check_stragglers();
+  /// The deadline in force: the configured one, or the automatic one from eval_times_.
+  double straggler_deadline_s() const;
+  /// A slot whose agent reported this iteration and is not evaluating a borrowed particle.
+  std::optional<std::size_t> free_helper() const;
 
   net::asio::io_context& io_;
   SwapOptions opt_;
@@ -98,6 +115,15 @@ class SwapDaemon {
   Phase phase_ = Phase::evaluating;
   std::optional<net::Lbest> pending_lbest_;
   std::optional<net::Pool> last_pool_;
+  net::asio::steady_timer straggler_timer_;
+  std::chrono::steady_clock::time_point iteration_started_;
+  /// Per slot, for the iteration in progress: the agents it was handed to (a report of the
+  /// particle is accepted from them), and the time of the last hand-over.
+  std::vector<std::vector<std::weak_ptr<net::Session>>> lent_to_;
+  std::vector<std::optional<std::chrono::steady_clock::time_point>> lent_at_;
+  std::vector<std::optional<std::uint64_t>> taken_over_;  ///< last iteration continued by another agent
+  std::deque<double> eval_times_;  ///< recent eval_seconds of the group (automatic deadline)
+  std::uint64_t takeovers_ = 0;
   std::uint64_t evaluations_ = 0;
   std::unique_ptr<agent_client::Journal> journal_;
   bool finished_ = false;
