@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libboost-dev libboost-system-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libode-dev libcli11-dev libpagmo-dev libssl-dev
   clang gnuplot-nox chromium
+  iptables  # the network-cut fault test (tests/integration/fault_test.cpp)
 )
 missing=()
 for p in "${packages[@]}"; do
