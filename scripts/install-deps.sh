@@ -8,6 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libode-dev libcli11-dev libpagmo-dev libssl-dev
   clang gnuplot-nox chromium
   iproute2 jq  # tests/cluster/netns_run.sh (network namespaces as hosts, result checks)
+  iptables  # the network-cut fault test (tests/integration/fault_test.cpp)
 )
 missing=()
 for p in "${packages[@]}"; do
