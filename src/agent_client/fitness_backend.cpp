@@ -63,4 +63,12 @@ std::unique_ptr<FitnessBackend> make_backend(const TrainConfig& config, const Si
   }
 }
 
+std::optional<pso::SearchBox> search_box(const TrainConfig& config) noexcept {
+  try {
+    return make_backend(config)->box();
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 }  // namespace gaitswarm::agent_client

@@ -3,6 +3,7 @@
 #include <ctime>
 #include <numeric>
 
+#include "gaitswarm/agent_client/fitness_backend.hpp"
 #include "gaitswarm/common/log.hpp"
 #include "gaitswarm/pso/pools.hpp"
 
@@ -34,6 +35,7 @@ Master::Master(asio::io_context& io, MasterOptions options, net::Token token)
   swaps_.assign(g, nullptr);
   group_evals_.assign(g, 0);
   run_id_ = "run-" + utc_stamp("%Y%m%dT%H%M%SZ") + "-" + net::to_hex(net::random_bytes(3));
+  box_ = agent_client::search_box(opt_.config);
 }
 
 Master::~Master() { *alive_ = false; }
@@ -61,13 +63,18 @@ void Master::start(std::function<void(int)> on_finished) {
                  [this, alive, weak](std::error_code ec, const std::string& detail) {
                    if (!*alive) return;
                    auto sp = weak.lock();
-                   std::erase(pending_, sp);
+                   bool was_swap = false;
                    for (std::size_t g = 0; g < swaps_.size(); ++g) {
                      if (swaps_[g] == sp) {
                        swaps_[g].reset();
+                       was_swap = true;
                        if (!finished_) log()->warn("swap of group {} left: {} {}", g, ec.message(), detail);
                      }
                    }
+                   // A peer that never became a swap of this run (bad handshake, garbage): say why.
+                   if (sp && !was_swap && !finished_ && ec != net::Errc::closed)
+                     log()->warn("connection from {} dropped: {} {}", sp->peer().address, ec.message(), detail);
+                   std::erase(pending_, sp);
                  });
         pending_.push_back(s);
       });
@@ -126,20 +133,43 @@ void Master::send_params(const std::shared_ptr<net::Session>& s, int group) {
 
 std::error_code Master::on_swap_message(const std::shared_ptr<net::Session>& s, const net::Envelope& e) {
   std::string detail;
-  if (e.type != net::Lbest::kType) return net::Errc::unexpected_message;
+  const int g = s->peer().group;
+  if (e.type != net::Lbest::kType) {
+    log()->warn("unexpected \"{}\" from the swap of group {} at {}; dropped", e.type, g, s->peer().address);
+    return net::Errc::unexpected_message;
+  }
   net::Lbest l;
   if (auto ec = net::decode(e, l, &detail)) {
     log()->warn("bad lbest from {}: {}", s->peer().address, detail);
     return ec;
   }
-  const int g = s->peer().group;
-  if (l.group != g || swaps_[static_cast<std::size_t>(g)] != s) return net::Errc::bad_field;
+  auto refuse = [&](const std::string& why) {
+    log()->warn("lbest of exchange {} from the swap of group {} at {} refused: {}; dropped", l.exchange, g,
+                s->peer().address, why);
+    return net::Errc::bad_field;
+  };
+  if (swaps_[static_cast<std::size_t>(g)] != s) return refuse("this connection no longer holds the group");
+  if (l.group != g) return refuse("it names group " + std::to_string(l.group));
   if (l.exchange >= 1 && l.exchange <= exchange_) {
     s->send(gbests_[l.exchange - 1]);  // a restarted swap missed this gbest
     return {};
   }
-  if (l.exchange != exchange_ + 1 || stopping_) return stopping_ ? std::error_code{} : net::Errc::bad_field;
-  if (!gbests_.empty() && l.best.position.size() != gbests_.front().best.position.size()) return net::Errc::bad_field;
+  if (stopping_) return {};
+  if (l.exchange != exchange_ + 1)
+    return refuse("the next exchange is " + std::to_string(exchange_ + 1));
+  // A lying or broken swap must not make a wrong-sized or out-of-box point the gbest, nor end
+  // the run with an evaluation count its group cannot have reached.
+  const std::size_t dim = box_ ? box_->dimension()
+                               : (gbests_.empty() ? l.best.position.size() : gbests_.front().best.position.size());
+  if (l.best.position.size() != dim)
+    return refuse("position has " + std::to_string(l.best.position.size()) + " values, the search space " +
+                  std::to_string(dim));
+  if (box_ && !box_->contains(l.best.position)) return refuse("position is outside the search box");
+  const auto most = l.exchange * static_cast<std::uint64_t>(opt_.config.exchange_period()) *
+                    static_cast<std::uint64_t>(opt_.config.agents_per_group());
+  if (l.evaluations > most)
+    return refuse(std::to_string(l.evaluations) + " evaluations, at most " + std::to_string(most) +
+                  " are possible by this exchange");
   if (lbests_.empty()) first_lbest_at_ = Clock::now();
   lbests_[g] = l;
   group_evals_[static_cast<std::size_t>(g)] = l.evaluations;

@@ -56,4 +56,8 @@ struct SimulatorEndpoint {
 std::unique_ptr<FitnessBackend> make_backend(const TrainConfig& config,
                                              const SimulatorEndpoint& sim = {});
 
+/// The search box of the config's objective (what the daemons check incoming positions
+/// against); std::nullopt when the backend is not available on this host. Never throws.
+std::optional<pso::SearchBox> search_box(const TrainConfig& config) noexcept;
+
 }  // namespace gaitswarm::agent_client

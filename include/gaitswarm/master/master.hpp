@@ -97,6 +97,7 @@ class Master {
   bool finished_ = false;
   std::shared_ptr<bool> alive_;
   std::function<void(int)> on_finished_;
+  std::optional<pso::SearchBox> box_;  // lbest positions must lie in it (unknown: dimension only)
 };
 
 }  // namespace gaitswarm::master
