@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "gaitswarm/agent_client/fitness_backend.hpp"
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/common/log.hpp"
 #include "gaitswarm/common/rng.hpp"
@@ -116,7 +117,10 @@ std::error_code SwapDaemon::on_master_message(const net::Envelope& e) {
   if (e.type == net::Params::kType) {
     net::Params p;
     if (auto ec = net::decode(e, p, &detail)) return ec;
-    if (p.group != opt_.group) return net::Errc::bad_field;
+    if (p.group != opt_.group) {
+      log()->error("group {}: the master sent the parameters of group {}; dropped", opt_.group, p.group);
+      return net::Errc::bad_field;
+    }
     if (!config_) configure(p);
     return {};
   }
@@ -127,7 +131,11 @@ std::error_code SwapDaemon::on_master_message(const net::Envelope& e) {
       log()->debug("group {}: stale gbest of exchange {}", opt_.group, g.exchange);
       return {};
     }
-    if (g.best.position.size() != lp_->entries().front().position.size()) return net::Errc::bad_field;
+    if (g.best.position.size() != lp_->entries().front().position.size() || (box_ && !box_->contains(g.best.position))) {
+      log()->error("group {}: gbest of exchange {} has the wrong dimension or lies outside the search box; dropped",
+                   opt_.group, g.exchange);
+      return net::Errc::bad_field;
+    }
     Rng rng(agent_client::derive_seed(seed_, 0xE7C4A1, g.exchange));
     const std::size_t slot = lp_->insert_gbest(from_wire(g.best), rng);
     log()->debug("group {}: exchange {}: gbest {} into slot {}", opt_.group, g.exchange, g.best.cost, slot);
@@ -143,6 +151,7 @@ std::error_code SwapDaemon::on_master_message(const net::Envelope& e) {
     finish(0);
     return {};
   }
+  log()->error("group {}: unexpected \"{}\" from the master; dropped", opt_.group, e.type);
   return net::Errc::unexpected_message;
 }
 
@@ -154,6 +163,7 @@ void SwapDaemon::configure(const net::Params& p) {
     return finish(1);
   }
   params_config_ = p.config;
+  box_ = agent_client::search_box(*config_);
   seed_ = p.seed;
   const auto k = static_cast<std::size_t>(config_->agents_per_group());
   lp_.emplace(k);
@@ -240,19 +250,35 @@ std::error_code SwapDaemon::on_agent_message(const std::shared_ptr<net::Session>
     log()->warn("group {}: bad message from {}: {}", opt_.group, s->peer().address, detail);
     return ec;
   }
+  auto refuse = [&](const std::string& why, std::error_code ec = net::Errc::bad_field) {
+    log()->warn("group {}: report of iteration {} from {} refused: {}; dropped", opt_.group, r.iteration,
+                s->peer().address, why);
+    return ec;
+  };
   std::size_t slot = agents_.size();
   for (std::size_t i = 0; i < agents_.size(); ++i)
     if (agents_[i] == s) slot = i;
-  if (slot == agents_.size() || r.particle != static_cast<int>(slot)) return net::Errc::unexpected_message;
+  if (slot == agents_.size()) return refuse("the agent holds no slot", net::Errc::unexpected_message);
+  if (r.particle != static_cast<int>(slot))
+    return refuse("it is for particle " + std::to_string(r.particle) + ", the agent holds slot " + std::to_string(slot),
+                  net::Errc::unexpected_message);
   if (phase_ != Phase::evaluating || r.iteration != iteration_ || reported_[slot]) {
     if (r.iteration <= iteration_) return {};  // duplicate after a reconnect: already counted
-    return net::Errc::bad_field;
+    return refuse("the group is at iteration " + std::to_string(iteration_));
   }
   try {
     const auto p = r.state.get<pso::Particle>();
-    const std::size_t dim = lp_->entries().front().position.empty() ? r.position.size()
-                                                                      : lp_->entries().front().position.size();
-    if (p.slot != slot || p.pbest.size() != dim || r.position.size() != dim) return net::Errc::bad_field;
+    // The search space fixes the dimension (a first report must not choose it); the pbest the
+    // state carries goes into the pool, so it must lie in the box.
+    const std::size_t dim = box_ ? box_->dimension()
+                                 : (lp_->entries().front().position.empty() ? r.position.size()
+                                                                            : lp_->entries().front().position.size());
+    if (p.slot != slot) return refuse("its state is of slot " + std::to_string(p.slot));
+    if (r.position.size() != dim || p.position.size() != dim || p.pbest.size() != dim)
+      return refuse("position or state has the wrong dimension (search space: " + std::to_string(dim) + ")");
+    if (box_ && r.evaluated && !box_->contains(r.position)) return refuse("evaluated position is outside the search box");
+    if (box_ && p.pbest_cost < pso::kUnevaluated && !box_->contains(p.pbest))
+      return refuse("pbest is outside the search box");
   } catch (const std::exception& ex) {
     log()->warn("group {}: bad particle state from {}: {}", opt_.group, s->peer().address, ex.what());
     return net::Errc::bad_field;
@@ -332,6 +358,7 @@ void SwapDaemon::load_checkpoint() {
   run_id_ = j.at("run_id").get<std::string>();
   params_config_ = j.at("config");
   config_ = agent_client::parse_train_config(params_config_, checkpoint_file_.string());
+  box_ = agent_client::search_box(*config_);
   seed_ = j.at("seed").get<std::uint64_t>();
   lp_ = pso::local_pool_from_json(j.at("lp"));
   states_ = j.at("states").get<std::vector<json>>();

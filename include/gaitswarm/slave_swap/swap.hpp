@@ -103,6 +103,7 @@ class SwapDaemon {
   bool finished_ = false;
   std::shared_ptr<bool> alive_;
   std::function<void(int)> on_finished_;
+  std::optional<pso::SearchBox> box_;  // reported points must lie in it (unknown: dimension only)
 };
 
 }  // namespace gaitswarm::slave_swap
