@@ -19,6 +19,27 @@ std::vector<pso::PbestEntry> to_entries(const net::Pool& p) {
   for (const auto& m : p.members) out.push_back({m.position, m.cost, m.origin});
   return out;
 }
+
+// What a lying or broken swap may not make the particle adopt: a pool member or a resumed
+// state of the wrong dimension or outside the search box. Returns why, or nothing.
+std::optional<std::string> check_pool(const std::vector<pso::PbestEntry>& pool, std::size_t k, const pso::SearchBox& box) {
+  if (pool.size() != k) return std::to_string(pool.size()) + " members, the group has " + std::to_string(k);
+  for (std::size_t i = 0; i < pool.size(); ++i) {
+    if (pool[i].position.size() != box.dimension())
+      return "member " + std::to_string(i) + " has " + std::to_string(pool[i].position.size()) +
+             " values, the search space " + std::to_string(box.dimension());
+    if (!box.contains(pool[i].position)) return "member " + std::to_string(i) + " is outside the search box";
+  }
+  return std::nullopt;
+}
+std::optional<std::string> check_state(const pso::Particle& p, std::size_t slot, const pso::SearchBox& box) {
+  if (p.slot != slot) return "it is the state of slot " + std::to_string(p.slot) + ", not " + std::to_string(slot);
+  if (p.position.size() != box.dimension())
+    return "it has " + std::to_string(p.position.size()) + " dimensions, the search space " +
+           std::to_string(box.dimension());
+  if (p.pbest_cost < pso::kUnevaluated && !box.contains(p.pbest)) return "its pbest is outside the search box";
+  return std::nullopt;
+}
 }  // namespace
 
 Agent::Agent(asio::io_context& io, AgentOptions options, net::Token token)
@@ -108,6 +129,7 @@ std::error_code Agent::on_message(const net::Envelope& e) {
     finish(0);
     return {};
   }
+  logger("agent")->error("unexpected \"{}\" from the swap; dropped", e.type);
   return net::Errc::unexpected_message;
 }
 
@@ -139,8 +161,12 @@ std::error_code Agent::on_params(const net::Params& p) {
       }
       if (!evaluating_) evaluate(0);
     } else {
-      particle_ = p.state.get<pso::Particle>();
-      if (particle_->slot != static_cast<std::size_t>(slot_)) return net::Errc::bad_field;
+      auto state = p.state.get<pso::Particle>();
+      if (auto why = check_state(state, static_cast<std::size_t>(slot_), backend_->box())) {
+        logger("agent")->error("particle state from the swap refused: {}; dropped", *why);
+        return net::Errc::bad_field;
+      }
+      particle_ = std::move(state);
     }
   } catch (const std::exception& ex) {
     logger("agent")->error("cannot use the run parameters: {}", ex.what());
@@ -157,7 +183,10 @@ std::error_code Agent::on_pool(const net::Pool& p) {
   }
   if (evaluating_) return {};
   const auto entries = to_entries(p);
-  if (entries.size() != static_cast<std::size_t>(config_->agents_per_group())) return net::Errc::bad_field;
+  if (auto why = check_pool(entries, static_cast<std::size_t>(config_->agents_per_group()), backend_->box())) {
+    logger("agent")->error("pool of iteration {} refused: {}; dropped", p.iteration, *why);
+    return net::Errc::bad_field;
+  }
   try {
     pso::adopt_pool(*particle_, entries);
     const double w = pso::inertia_weight(config_->run.clpso, static_cast<std::int64_t>(p.iteration),
