@@ -114,6 +114,9 @@ struct Server::Impl {
       if (ec) {
         if (ec != asio::error::eof && ec != asio::error::operation_aborted)
           logger("sim")->info("{} {}: {}", c.agent >= 0 ? "agent" : "monitor", c.peer, ec.message());
+        else if (ec == asio::error::eof && c.decoder.buffered() > 0)
+          logger("sim")->warn("{} {}: connection closed in the middle of a frame ({} bytes unread)",
+                              c.agent >= 0 ? "agent" : "monitor", c.peer, c.decoder.buffered());
         close(c);
         return;
       }
