@@ -40,7 +40,7 @@ ConfigReader ConfigReader::from_string(std::string_view text, std::string source
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // a syntax error, or a number that overflows (1e400)
     throw ConfigError(source + ": invalid JSON: " + e.what());
   }
   return ConfigReader(std::move(j), std::move(source));
