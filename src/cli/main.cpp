@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help/--version exit 0; a bad option or value is a configuration error like a bad file.
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const gaitswarm::ConfigError& e) {
     std::cerr << "gaitswarm: configuration error: " << e.what() << "\n";
     return 2;

@@ -25,6 +25,7 @@
 #include "gaitswarm/agent_client/fitness_backend.hpp"
 #include "gaitswarm/agent_client/run_files.hpp"
 #include "gaitswarm/agent_client/train_config.hpp"
+#include "gaitswarm/common/config.hpp"
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/common/log.hpp"
 #include "gaitswarm/master/history.hpp"
@@ -176,8 +177,10 @@ int run_train(const TrainArgs& a) {
     std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
     dir = a.out.empty() ? fs::path("runs") / (std::string(stamp) + "-" + fs::path(a.config).stem().string()) : fs::path(a.out);
     if (fs::exists(dir / "master.json")) throw gaitswarm::ConfigError(dir.string() + ": holds a run already; use --resume " + dir.string());
+    // Validate the config and everything it names (a gait objective's parameter table, base
+    // walk and fitness config) before anything is written: a config error leaves no run directory.
+    agent_client::make_backend(agent_client::load_train_config(a.config));
     fs::create_directories(dir);
-    agent_client::load_train_config(a.config);  // validate before copying
     fs::copy_file(a.config, dir / "config.json", fs::copy_options::overwrite_existing);
   }
   const auto config = agent_client::load_train_config(dir / "config.json");
@@ -415,7 +418,7 @@ int run_layered(const TrainArgs& a) {
     const std::string name = st.at("name").get<std::string>();
     if (name.empty() || name.find('/') != std::string::npos || name.find("..") != std::string::npos)
       throw gaitswarm::ConfigError(where + ": bad stage name \"" + name + "\"");
-    auto cfg = nlohmann::json::parse(agent_client::read_file(agent_client::resolve_config_path(st.at("config").get<std::string>())));
+    auto cfg = ConfigReader::from_file(agent_client::resolve_config_path(st.at("config").get<std::string>())).json();
     if (st.contains("base")) {
       if (st.at("base") != "previous" || i == 0) throw gaitswarm::ConfigError(where + ": \"base\" can only be \"previous\", from the second stage on");
       if (!cfg.contains("objective") || cfg.at("objective").value("function", "") != "gait")
