@@ -13,5 +13,6 @@ ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900
 asan=${GAITSWARM_ASAN_BUILD_DIR:-build/ci-asan}
 cmake -S . -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITSWARM_SANITIZE=ON -DGAITSWARM_WERROR=ON \
   -DGAITSWARM_BUILD_BENCH=OFF >/dev/null
-cmake --build "$asan" -j"$(nproc)" --target gaitswarm_simspark_fuzz_tests gaitswarm_net_fuzz_tests
+cmake --build "$asan" -j"$(nproc)" --target gaitswarm_simspark_fuzz_tests gaitswarm_net_fuzz_tests \
+  gaitswarm_config_fuzz_tests
 ctest --test-dir "$asan" -L fuzz --output-on-failure --timeout 600
