@@ -143,6 +143,7 @@ class Cluster {
     return wait_until([&] { return master_finished_.load(); }, timeout);
   }
   std::uint64_t evaluations() { return on_io([this] { return master_->evaluations(); }); }
+  std::uint64_t exchanges() { return on_io([this] { return master_->exchanges(); }); }
   std::uint64_t swap_iteration(int group) { return on_io([&] { return swaps_.at(group)->iteration(); }); }
   pso::PbestEntry best() { return on_io([this] { return master_->best(); }); }
   std::string run_id() { return on_io([this] { return master_->run_id(); }); }

@@ -191,8 +191,8 @@ TEST_F(MasterBadInput, LyingSwapsAreDroppedAndTheRealGroupFinishesTheRun) {
     EXPECT_TRUE(p.closed_by_peer()) << lie.what;
     EXPECT_TRUE(log_.wait_for(lie.phrase)) << lie.what << "\n" << log_.all();
   }
-  // The real group 0 went on meanwhile and waits for exchange 1; nothing of the lies is in it.
-  EXPECT_EQ(c.evaluations(), 0U);
+  // The real group 0 went on meanwhile and waits for exchange 1: no lie completed it.
+  EXPECT_EQ(c.exchanges(), 0U);
   c.start_swap(1);
   for (int k = 0; k < 2; ++k) c.start_agent(1);
   ASSERT_TRUE(c.wait_finished(60s)) << log_.all();
