@@ -20,6 +20,27 @@ std::vector<pso::PbestEntry> to_entries(const net::Pool& p) {
   for (const auto& m : p.members) out.push_back({m.position, m.cost, m.origin});
   return out;
 }
+
+// What a lying or broken swap may not make the particle adopt: a pool member or a resumed
+// state of the wrong dimension or outside the search box. Returns why, or nothing.
+std::optional<std::string> check_pool(const std::vector<pso::PbestEntry>& pool, std::size_t k, const pso::SearchBox& box) {
+  if (pool.size() != k) return std::to_string(pool.size()) + " members, the group has " + std::to_string(k);
+  for (std::size_t i = 0; i < pool.size(); ++i) {
+    if (pool[i].position.size() != box.dimension())
+      return "member " + std::to_string(i) + " has " + std::to_string(pool[i].position.size()) +
+             " values, the search space " + std::to_string(box.dimension());
+    if (!box.contains(pool[i].position)) return "member " + std::to_string(i) + " is outside the search box";
+  }
+  return std::nullopt;
+}
+std::optional<std::string> check_state(const pso::Particle& p, std::size_t slot, const pso::SearchBox& box) {
+  if (p.slot != slot) return "it is the state of slot " + std::to_string(p.slot) + ", not " + std::to_string(slot);
+  if (p.position.size() != box.dimension())
+    return "it has " + std::to_string(p.position.size()) + " dimensions, the search space " +
+           std::to_string(box.dimension());
+  if (p.pbest_cost < pso::kUnevaluated && !box.contains(p.pbest)) return "its pbest is outside the search box";
+  return std::nullopt;
+}
 }  // namespace
 
 Agent::Agent(asio::io_context& io, AgentOptions options, net::Token token)
@@ -114,6 +135,7 @@ std::error_code Agent::on_message(const net::Envelope& e) {
     finish(0);
     return {};
   }
+  logger("agent")->error("unexpected \"{}\" from the swap; dropped", e.type);
   return net::Errc::unexpected_message;
 }
 
@@ -138,7 +160,10 @@ std::error_code Agent::on_params(const net::Params& p) {
       if (!evaluating_) evaluate(0);
     } else {
       auto state = p.state.get<pso::Particle>();
-      if (state.slot != static_cast<std::size_t>(slot_)) return net::Errc::bad_field;
+      if (auto why = check_state(state, static_cast<std::size_t>(slot_), backend_->box())) {
+        logger("agent")->error("particle state from the swap refused: {}; dropped", *why);
+        return net::Errc::bad_field;
+      }
       // The swap's state of our particle wins (a reconnect, or another agent continued it while
       // we were late): an evaluation still in flight for the old state is dropped.
       particle_ = std::move(state);
@@ -163,7 +188,10 @@ std::error_code Agent::on_pool(const net::Pool& p) {
   }
 
   const auto entries = to_entries(p);
-  if (entries.size() != static_cast<std::size_t>(config_->agents_per_group())) return net::Errc::bad_field;
+  if (auto why = check_pool(entries, static_cast<std::size_t>(config_->agents_per_group()), backend_->box())) {
+    logger("agent")->error("pool of iteration {} refused: {}; dropped", p.iteration, *why);
+    return net::Errc::bad_field;
+  }
   try {
     pso::adopt_pool(*particle_, entries);
     const double w = pso::inertia_weight(config_->run.clpso, static_cast<std::int64_t>(p.iteration),
@@ -205,9 +233,15 @@ std::error_code Agent::on_takeover(const net::Takeover& t) {
     } else {
       *p = t.state.get<pso::Particle>();
       const auto entries = to_entries(net::Pool{t.iteration, t.pool});
-      if (p->slot != static_cast<std::size_t>(t.particle) || entries.size() != k ||
-          p->position.size() != particle_->position.size())
+      // The same checks as for our own particle's state and pool (a lying swap is refused).
+      if (auto why = check_state(*p, static_cast<std::size_t>(t.particle), backend_->box())) {
+        logger("agent")->error("takeover of particle {} refused: {}; dropped", t.particle, *why);
         return net::Errc::bad_field;
+      }
+      if (auto why = check_pool(entries, k, backend_->box())) {
+        logger("agent")->error("takeover pool of iteration {} refused: {}; dropped", t.iteration, *why);
+        return net::Errc::bad_field;
+      }
       // Exactly what the owner does on pool{iteration} (on_pool): same pool, same seed.
       pso::adopt_pool(*p, entries);
       const double w = pso::inertia_weight(config_->run.clpso, static_cast<std::int64_t>(t.iteration),

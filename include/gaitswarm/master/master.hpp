@@ -111,6 +111,7 @@ class Master {
   std::unique_ptr<StatusServer> status_;
   std::shared_ptr<bool> alive_;
   std::function<void(int)> on_finished_;
+  std::optional<pso::SearchBox> box_;  // lbest positions must lie in it (unknown: dimension only)
 };
 
 }  // namespace gaitswarm::master
