@@ -186,6 +186,7 @@ void SwapDaemon::configure(const net::Params& p) {
   lent_to_.assign(k, {});
   lent_at_.assign(k, std::nullopt);
   taken_over_.assign(k, std::nullopt);
+  lent_iteration_.assign(k, std::nullopt);
   iteration_started_ = Clock::now();
   iteration_ = 0;
   phase_ = Phase::evaluating;
@@ -285,6 +286,11 @@ std::error_code SwapDaemon::on_agent_message(const std::shared_ptr<net::Session>
   const bool helper = std::any_of(lent_to_[slot].begin(), lent_to_[slot].end(),
                                   [&](const auto& w) { return w.lock() == s; });
   if (phase_ != Phase::evaluating || r.iteration != iteration_ || reported_[slot]) {
+    // A report for a particle that is not the sender's and was never handed to anyone in that
+    // iteration is a lie, not a late helper.
+    if (!owner && !helper && lent_iteration_[slot] != r.iteration)
+      return refuse("it is for particle " + std::to_string(slot) + ", which was not handed to it",
+                    net::Errc::unexpected_message);
     if (r.iteration <= iteration_) {  // a re-send after a reconnect, or the loser of a takeover
       if (taken_over_[slot] == r.iteration)
         log()->warn("group {}: late report of particle {} iteration {} from {} ignored (already continued)",
@@ -431,6 +437,7 @@ void SwapDaemon::load_checkpoint() {
   lent_to_.assign(k, {});
   lent_at_.assign(k, std::nullopt);
   taken_over_.assign(k, std::nullopt);
+  lent_iteration_.assign(k, std::nullopt);
   iteration_started_ = Clock::now();
   // Reports journaled after the checkpoint belong to the iteration in progress: re-apply them.
   std::size_t replayed = 0;
@@ -503,6 +510,7 @@ void SwapDaemon::check_stragglers() {
     agents_[*j]->send(t);
     lent_to_[i].push_back(agents_[*j]);
     lent_at_[i] = Clock::now();
+    lent_iteration_[i] = iteration_;
     log()->warn("group {}: particle {} overdue in iteration {} ({:.2f} s, deadline {:.2f} s, agent {}); "
                 "handed to {} (particle {})",
                 opt_.group, i, iteration_, waited, vacant ? std::min(kVacantGrace, deadline) : deadline,

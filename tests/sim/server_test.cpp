@@ -197,7 +197,16 @@ TEST(ServerProcess, StandsSixtySecondsFallsAndTrainerMovePutsItBack) {
   for (int i = 0; i < 40; ++i) z = head_z(c);
   EXPECT_LT(z, 0.3);  // lying
   FramedClient trainer(sim.monitor_port());
-  ASSERT_TRUE(trainer.receive());
+  // A monitor message comes after every second cycle: keep the agent stepping until it arrives.
+  bool got = false;
+  for (int i = 0; i < 10 && !got; ++i) {
+    got = trainer.receive(std::chrono::milliseconds(200)).has_value();
+    if (!got) {
+      ASSERT_TRUE(c.receive());
+      ASSERT_TRUE(c.send("(syn)"));
+    }
+  }
+  ASSERT_TRUE(got) << "no monitor message";
   ASSERT_TRUE(trainer.send("(agent (unum 1) (team Left) (move -3 0 0.4 -90))"));
   for (int i = 0; i < 40; ++i) z = head_z(c);
   EXPECT_GT(z, 0.5);  // standing again

@@ -127,7 +127,7 @@ TEST_F(SwapBadInput, HostileAgentsAreDroppedAndTheRunFinishes) {
       {"infinite fitness", with("\"cost\":30.0", "\"cost\":-1e999"), "payload is not valid JSON"},
       {"no fitness", with("\"cost\":30.0", "\"cost\":null"), "field \"cost\" must be a number"},
       {"wrong particle index", sealed_text(run, "report", report_body(0, 0, x, 30.0, state_at(0, x, 30.0))),
-       "it is for particle 0, the agent holds slot 1"},
+       "it is for particle 0, which was not handed to it"},
       {"a future iteration", sealed_text(run, "report", report_body(5, 1, x, 30.0, state_at(1, x, 30.0))),
        "the group is at iteration 0"},
       {"a state of the wrong dimension",

@@ -122,6 +122,7 @@ class SwapDaemon {
   std::vector<std::vector<std::weak_ptr<net::Session>>> lent_to_;
   std::vector<std::optional<std::chrono::steady_clock::time_point>> lent_at_;
   std::vector<std::optional<std::uint64_t>> taken_over_;  ///< last iteration continued by another agent
+  std::vector<std::optional<std::uint64_t>> lent_iteration_;  ///< last iteration handed to another agent
   std::deque<double> eval_times_;  ///< recent eval_seconds of the group (automatic deadline)
   std::uint64_t takeovers_ = 0;
   std::uint64_t evaluations_ = 0;
