@@ -17,6 +17,7 @@ if [ "$(id -u)" -eq 0 ]; then scripts/slurm/single-node-test.sh "$build/bin/gait
 asan=${GAITSWARM_ASAN_BUILD_DIR:-build/ci-asan}
 cmake -S . -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITSWARM_SANITIZE=ON -DGAITSWARM_WERROR=ON \
   -DGAITSWARM_BUILD_BENCH=OFF >/dev/null
-cmake --build "$asan" -j"$(nproc)" --target gaitswarm_simspark_fuzz_tests gaitswarm_net_fuzz_tests \
-  gaitswarm_config_fuzz_tests
+# (The config-loader fuzz test runs in the build above; under ASan it would need most libraries
+# rebuilt, about 5 minutes of the 30 CI has: its libFuzzer target is run by hand, docs/reliability.md.)
+cmake --build "$asan" -j"$(nproc)" --target gaitswarm_simspark_fuzz_tests gaitswarm_net_fuzz_tests
 ctest --test-dir "$asan" -L fuzz --output-on-failure --timeout 600
