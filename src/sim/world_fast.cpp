@@ -88,6 +88,9 @@ struct Work {
 
 int hinge_dof(int body) { return 5 + body; }
 
+/// How far inside its range a joint on a stop is pulled back (see hinge_rows), rad.
+constexpr double kStopRelease = 1e-6;
+
 /// Poses (from root pose and joint angles) and motion subspaces at w.o.
 void kinematics(Work& w) {
   const FastTree& t = *w.tree;
@@ -316,6 +319,12 @@ int hinge_rows(Work& w, Rows& rows, const FastParams& prm, double world_cfm, boo
       }
     }
     if (limit != 0) {
+      // The stop pulls the joint back to kStopRelease inside its range, not exactly onto it. In
+      // ODE's step the soft hinge rows let a stopped joint read slightly inside its range within
+      // a few steps; here the joint is an exact coordinate and would converge onto the stop from
+      // outside and stay there, and the hinge effector ignores every command for a joint that is
+      // not strictly inside its range: the joint would be stuck with its last velocity.
+      err += limit == 1 ? -kStopRelease : kStopRelease;
       rows.c[r] = -(hg.stop_erp / prm.step) * err;
       rows.cfm[r] = hg.stop_cfm;
       if (hg.lo == hg.hi) {

@@ -132,6 +132,40 @@ TEST(World, VelocityPersistsAndIsIgnoredAtAStop) {
   EXPECT_GT(w.sense(id).joint_angle[0], lo + 10 * kDeg);
 }
 
+/// An agent's position controller (v = 0.6 (target - angle) / cycle, like the walk engine's)
+/// pushes a joint of the standing robot past a stop for a second, then asks for a target inside
+/// the range. The joint must leave the stop: a command is taken as soon as the angle is strictly
+/// inside the range. (Fast mode once pinned a loaded joint exactly onto its stop from outside, so
+/// every later command was ignored: after a fall the robot kept a stuck ankle roll through every
+/// following episode.)
+void check_leaves_a_stop(PhysicsMode mode, nao::Joint joint, double beyond_deg, double stop_deg, double back_deg) {
+  WorldParams p;
+  p.physics = mode;
+  World w(p);
+  const int id = standing_robot(w);
+  const auto k = static_cast<std::size_t>(nao::index(joint));
+  auto drive = [&](double target_deg, int cycles) {
+    for (int i = 0; i < cycles; ++i) {
+      const double a = w.sense(id).joint_angle[k];
+      w.set_joint_velocity(id, joint, 0.6 * (target_deg * kDeg - a) / 0.02);
+      w.step();
+    }
+  };
+  drive(beyond_deg, 50);
+  EXPECT_NEAR(w.sense(id).joint_angle[k], stop_deg * kDeg, 6.0 * kDeg);  // on (or pushed past) the stop
+  drive(back_deg, 50);
+  EXPECT_NEAR(w.sense(id).joint_angle[k], back_deg * kDeg, 1.0 * kDeg);
+}
+
+TEST(World, PositionControlledJointLeavesItsStop) {
+  check_leaves_a_stop(PhysicsMode::Exact, nao::Joint::HeadYaw, -130, -120, -90);
+  check_leaves_a_stop(PhysicsMode::Exact, nao::Joint::LAnkleRoll, 40, 25, 0);
+}
+TEST(WorldFast, PositionControlledJointLeavesItsStop) {
+  check_leaves_a_stop(PhysicsMode::Fast, nao::Joint::HeadYaw, -130, -120, -90);
+  check_leaves_a_stop(PhysicsMode::Fast, nao::Joint::LAnkleRoll, 40, 25, 0);
+}
+
 TEST(World, RestingRobotMovedStaysFrozenUntilAJointMoves) {
   World w;
   const int id = standing_robot(w);
