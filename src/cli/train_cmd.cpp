@@ -22,6 +22,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/daemon_common.hpp"
+#include "cli/validate.hpp"
 #include "agent_client/nao_backend.hpp"
 #include "gaitswarm/agent_client/fitness_backend.hpp"
 #include "gaitswarm/agent_client/run_files.hpp"
@@ -421,14 +422,22 @@ int run_layered(const TrainArgs& a) {
     if (k != "layered") throw gaitswarm::ConfigError(src.string() + ": key \"" + k + "\": unknown (a layered config has only \"layered\")");
   const auto& stages = j.at("layered");
   if (!stages.is_array() || stages.empty()) throw gaitswarm::ConfigError(src.string() + ": key \"layered\" must be a non-empty array of stages");
-  std::vector<std::pair<std::string, nlohmann::json>> plan;  // name, stage config
+  struct Stage {
+    std::string name;
+    nlohmann::json cfg;
+    std::optional<ValidateOptions> validate;
+  };
+  std::vector<Stage> plan;
+  // The result a stage hands on: its validated.json when it is validated, else best.json.
+  auto result_of = [&](const Stage& st) { return dir / st.name / (st.validate ? "validated.json" : "best.json"); };
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const auto& st = stages[i];
     const std::string where = src.string() + ": layered[" + std::to_string(i) + "]";
     if (!st.is_object() || !st.contains("name") || !st.at("name").is_string() || !st.contains("config") || !st.at("config").is_string())
       throw gaitswarm::ConfigError(where + " needs \"name\" and \"config\" (strings)");
     for (const auto& [k, v] : st.items())
-      if (k != "name" && k != "config" && k != "base") throw gaitswarm::ConfigError(where + ": key \"" + k + "\": unknown");
+      if (k != "name" && k != "config" && k != "base" && k != "validate")
+        throw gaitswarm::ConfigError(where + ": key \"" + k + "\": unknown");
     const std::string name = st.at("name").get<std::string>();
     if (name.empty() || name.find('/') != std::string::npos || name.find("..") != std::string::npos)
       throw gaitswarm::ConfigError(where + ": bad stage name \"" + name + "\"");
@@ -437,15 +446,26 @@ int run_layered(const TrainArgs& a) {
       if (st.at("base") != "previous" || i == 0) throw gaitswarm::ConfigError(where + ": \"base\" can only be \"previous\", from the second stage on");
       if (!cfg.contains("objective") || cfg.at("objective").value("function", "") != "gait")
         throw gaitswarm::ConfigError(where + ": \"base\": \"previous\" needs a gait objective");
-      cfg["objective"]["base"] = fs::absolute(dir / plan.back().first / "best.json").string();
+      cfg["objective"]["base"] = fs::absolute(result_of(plan.back())).string();
     }
     agent_client::parse_train_config(cfg, where);  // validate every stage before training any
-    plan.emplace_back(name, std::move(cfg));
+    std::optional<ValidateOptions> validate;
+    if (st.contains("validate")) {
+      if (!cfg.contains("objective") || cfg.at("objective").value("function", "") != "gait")
+        throw gaitswarm::ConfigError(where + ": \"validate\" needs a gait objective");
+      validate = parse_validate_options(st.at("validate"), where);
+      const auto& obj = cfg.at("objective");
+      if (obj.value("switch_from_base", false) && obj.contains("base"))
+        validate->straight_params = fs::path(obj.at("base").get<std::string>());
+    }
+    plan.push_back({name, std::move(cfg), validate});
   }
   fs::create_directories(dir);
   if (!resume) agent_client::atomic_write_file(dir / "layered_config.json", j.dump(2) + "\n");
   nlohmann::json summary = {{"stages", nlohmann::json::array()}};
-  for (const auto& [name, cfg] : plan) {
+  for (const auto& stage : plan) {
+    const std::string& name = stage.name;
+    const nlohmann::json& cfg = stage.cfg;
     const fs::path sdir = dir / name;
     nlohmann::json best;
     try {
@@ -479,8 +499,24 @@ int run_layered(const TrainArgs& a) {
     } else {
       log->info("layered learning: stage {} finished already (fitness {})", name, best.at("fitness").dump());
     }
-    summary["stages"].push_back({{"name", name}, {"best", (sdir / "best.json").string()}, {"fitness", best.at("fitness")},
-                                 {"evaluations", best.at("evaluations")}});
+    nlohmann::json entry = {{"name", name}, {"best", (sdir / "best.json").string()}, {"fitness", best.at("fitness")},
+                            {"evaluations", best.at("evaluations")}};
+    if (stage.validate) {
+      const fs::path vfile = sdir / "validated.json";
+      if (!fs::exists(vfile)) {
+        validate_stage(sdir, *stage.validate);
+      } else {
+        log->info("layered learning: stage {} validated already ({})", name, vfile.string());
+      }
+      const auto v = nlohmann::json::parse(agent_client::read_file(vfile));
+      const auto& val = v.at("validation");
+      const auto& row = val.at("candidates").at(val.at("chosen_rank").get<std::size_t>());
+      entry["validated"] = vfile.string();
+      entry["validation"] = {{"protocol", val.at("protocol")}, {"chosen_rank", val.at("chosen_rank")},
+                             {"trials", row.at("trials")}, {"falls", row.at("falls")},
+                             {"mean_speed_mps", row.at("mean_speed_mps")}};
+    }
+    summary["stages"].push_back(entry);
   }
   agent_client::atomic_write_file(dir / "layered.json", summary.dump(2) + "\n");
   log->info("layered learning finished: {}", (dir / "layered.json").string());

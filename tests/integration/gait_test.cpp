@@ -1,6 +1,7 @@
 // The NAO path end to end with real processes: `gaitswarm eval` on its own `gaitswarm sim`,
 // `gaitswarm train` of a gait config (one simulator per agent, the NAO episode backend), and
 // `gaitswarm walk` / `eval` reading the best.json that training wrote.
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -166,6 +167,68 @@ TEST_F(GaitRun, LayeredStagesStartFromThePreviousOptimum) {
   // a finished layered run resumes without training again
   ASSERT_EQ(run("train --resume '" + runp.string() + "'", "resume.log"), 0) << log("resume.log");
   EXPECT_NE(log("resume.log").find("finished already"), std::string::npos) << log("resume.log");
+}
+
+TEST_F(GaitRun, LayeredValidationPicksTheCandidateWithFewestFalls) {
+  auto stage = [&](const std::string& fitness, int seed) {
+    return json{{"algorithm", "pclpso"},
+                {"objective",
+                 {{"function", "gait"},
+                  {"parameter_space", "configs/walk/parameters.json"},
+                  {"base", "configs/walk/default.json"},
+                  {"fitness", fitness},
+                  {"init_spread", 0.05}}},
+                {"max_evaluations", 4},
+                {"seed", seed},
+                {"swarm", {{"groups", 1}, {"agents_per_group", 2}, {"exchange_period", 1}}},
+                {"distributed", {{"retry_s", 30}}}};
+  };
+  std::ofstream(dir_ / "s1.json") << stage("configs/fitness/f1.json", 3).dump(2);
+  std::ofstream(dir_ / "s2.json") << stage("configs/fitness/f2.json", 4).dump(2);
+  const json validate = {{"candidates", 3}, {"trials", 2}, {"protocol", "straight"}};
+  json layered = {{"layered",
+                   {{{"name", "straight"}, {"config", (dir_ / "s1.json").string()}, {"validate", validate}},
+                    {{"name", "turn"}, {"config", (dir_ / "s2.json").string()}, {"base", "previous"}}}}};
+  // a bad validate block is a config error (exit 2) naming the key, before anything is trained
+  json bad = layered;
+  bad["layered"][0]["validate"]["trials"] = 0;
+  std::ofstream(dir_ / "bad.json") << bad.dump(2);
+  EXPECT_EQ(run("train '" + (dir_ / "bad.json").string() + "' --out '" + (dir_ / "badrun").string() + "'", "bad.log"), 2);
+  EXPECT_NE(log("bad.log").find("validate.trials"), std::string::npos) << log("bad.log");
+  EXPECT_FALSE(fs::exists(dir_ / "badrun" / "straight"));
+
+  std::ofstream(dir_ / "layered.json") << layered.dump(2);
+  const fs::path runp = dir_ / "run";
+  ASSERT_EQ(run("train '" + (dir_ / "layered.json").string() + "' --out '" + runp.string() + "'", "train.log"), 0)
+      << log("train.log");
+  const json v = read(runp / "straight" / "validated.json");
+  const auto& cands = v.at("validation").at("candidates");
+  ASSERT_GE(cands.size(), 1u);
+  ASSERT_LE(cands.size(), 3u);
+  int min_falls = 1 << 30;
+  for (const auto& c : cands) {
+    EXPECT_EQ(c.at("trials").get<int>(), 2);
+    min_falls = std::min(min_falls, c.at("falls").get<int>());
+  }
+  const auto& chosen = cands.at(v.at("validation").at("chosen_rank").get<std::size_t>());
+  EXPECT_EQ(chosen.at("falls").get<int>(), min_falls);
+  EXPECT_EQ(v.at("parameters"), chosen.at("parameters"));
+  // candidates are distinct rows of the history, best training fitness first
+  for (std::size_t i = 1; i < cands.size(); ++i) {
+    EXPECT_LE(cands[i].at("training_fitness").get<double>(), cands[i - 1].at("training_fitness").get<double>());
+    EXPECT_NE(cands[i].at("parameters"), cands[i - 1].at("parameters"));
+  }
+  // stage 2 starts from the validated set, and the summary names it
+  const json best2 = read(runp / "turn" / "best.json");
+  EXPECT_EQ(best2.at("describe").at("base").get<std::string>(), fs::absolute(runp / "straight" / "validated.json").string());
+  const json summary = read(runp / "layered.json");
+  EXPECT_EQ(summary.at("stages")[0].at("validated").get<std::string>(), (runp / "straight" / "validated.json").string());
+  EXPECT_EQ(summary.at("stages")[0].at("validation").at("falls").get<int>(), min_falls);
+  // a resumed finished run keeps the validation
+  const auto before = read(runp / "straight" / "validated.json");
+  ASSERT_EQ(run("train --resume '" + runp.string() + "'", "resume.log"), 0) << log("resume.log");
+  EXPECT_NE(log("resume.log").find("validated already"), std::string::npos) << log("resume.log");
+  EXPECT_EQ(read(runp / "straight" / "validated.json"), before);
 }
 
 }  // namespace

@@ -1,0 +1,248 @@
+#include "cli/validate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <numbers>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "cli/own_simulator.hpp"
+#include "gaitswarm/agent_client/run_files.hpp"
+#include "gaitswarm/common/config.hpp"
+#include "gaitswarm/common/error.hpp"
+#include "gaitswarm/common/log.hpp"
+#include "gaitswarm/common/rng.hpp"
+#include "gaitswarm/fitness/config.hpp"
+#include "gaitswarm/fitness/episode.hpp"
+#include "gaitswarm/report/csv.hpp"
+#include "gaitswarm/walk_engine/parameter_files.hpp"
+#include "gaitswarm/walk_engine/parameters.hpp"
+
+namespace gaitswarm::cli {
+
+namespace fs = std::filesystem;
+namespace we = walk_engine;
+
+ValidateOptions parse_validate_options(const nlohmann::json& j, const std::string& where) {
+  ConfigReader r(j, where, "validate");
+  ValidateOptions o;
+  r.read("candidates", o.candidates, 1, 200);
+  r.read("trials", o.trials, 1, 10000);
+  r.read("workers", o.workers, 1, 64);
+  r.read("seed", o.seed);
+  std::string protocol = "straight";
+  r.read("protocol", protocol, {"straight", "turn"});
+  o.protocol = protocol == "turn" ? fitness::Protocol::Turn : fitness::Protocol::Straight;
+  r.read("physics", o.physics, {"fast", "exact"});
+  r.finish();
+  return o;
+}
+
+namespace {
+
+struct Candidate {
+  int rank = 0;               ///< 0 = best training fitness
+  double fitness = 0, cost = 0;
+  nlohmann::json parameters;  ///< name -> value
+  we::WalkParameters walk;
+  std::vector<fitness::TrialRecord> records;
+  int falls = 0, errors = 0, finished = 0;
+  double speed = 0;
+};
+
+/// The best `n` distinct parameter vectors of history.csv, best training fitness first.
+std::vector<Candidate> top_candidates(const fs::path& history, int n) {
+  const report::CsvTable csv = report::read_csv(history);
+  const auto fit = csv.column("fitness");
+  const auto cost = csv.column("cost");
+  const auto& names = we::optimised_names();
+  std::vector<std::size_t> cols;
+  for (const auto& name : names) {
+    const auto c = csv.column(name);
+    if (!fit || !cost || !c) throw std::runtime_error(history.string() + ": no column \"" + name + "\" or fitness/cost");
+    cols.push_back(*c);
+  }
+  struct Row {
+    double fitness, cost;
+    std::vector<double> x;
+  };
+  std::vector<Row> rows;
+  for (const auto& f : csv.rows) {
+    const auto fv = report::parse_number(f[*fit]);
+    const auto cv = report::parse_number(f[*cost]);
+    if (!fv || !cv || !std::isfinite(*fv)) continue;  // not evaluated
+    Row r{*fv, *cv, {}};
+    bool ok = true;
+    for (const std::size_t c : cols) {
+      const auto v = report::parse_number(f[c]);
+      ok = ok && v.has_value();
+      r.x.push_back(v.value_or(0.0));
+    }
+    if (ok) rows.push_back(std::move(r));
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.fitness > b.fitness; });
+  std::vector<Candidate> out;
+  std::vector<std::vector<double>> seen;
+  for (const Row& r : rows) {
+    if (static_cast<int>(out.size()) >= n) break;
+    const bool dup = std::any_of(seen.begin(), seen.end(), [&](const std::vector<double>& s) {
+      for (std::size_t i = 0; i < s.size(); ++i)
+        if (std::abs(s[i] - r.x[i]) > 1e-9 * std::max(1.0, std::abs(s[i]))) return false;
+      return true;
+    });
+    if (dup) continue;
+    seen.push_back(r.x);
+    Candidate c;
+    c.rank = static_cast<int>(out.size());
+    c.fitness = r.fitness;
+    c.cost = r.cost;
+    for (std::size_t i = 0; i < names.size(); ++i) c.parameters[names[i]] = r.x[i];
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace
+
+fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
+  auto log = logger("train");
+  const auto best = nlohmann::json::parse(agent_client::read_file(stage_dir / "best.json"));
+  std::vector<Candidate> cands = top_candidates(stage_dir / "history.csv", o.candidates);
+  if (cands.empty()) throw std::runtime_error(stage_dir.string() + "/history.csv: no evaluated candidate");
+
+  const auto dir = we::find_config_dir();
+  const auto table = we::load_parameter_table(dir / "walk/parameters.json");
+  const auto defaults = we::load_walk_parameters(dir / "walk/default.json", table);
+  // Each candidate on the same base as best.json (its objective's base walk file).
+  we::WalkParameters base = defaults;
+  if (best.contains("describe") && best.at("describe").contains("base")) {
+    const fs::path b = best.at("describe").at("base").get<std::string>();
+    base = we::load_walk_parameter_file(b.is_absolute() || fs::exists(b) ? b : dir.parent_path() / b, defaults, table);
+  }
+  for (Candidate& c : cands) {
+    we::WalkParameters w = base;
+    std::vector<double> x;
+    for (const auto& name : we::optimised_names()) x.push_back(c.parameters.at(name).get<double>());
+    c.walk = we::from_vector(w, x, table);
+  }
+  std::optional<fitness::GaitSwitch> sw;
+  if (o.straight_params) {
+    fitness::GaitSwitch g;
+    g.straight = we::load_walk_parameter_file(*o.straight_params, defaults, table);
+    sw = g;
+  }
+
+  fitness::ProtocolParams pp;
+  pp.protocol = o.protocol;
+  pp.trials = o.trials;
+  pp.seed = o.seed;
+  const std::vector<double> angles = pp.protocol == fitness::Protocol::Straight ? std::vector<double>{0.0} : pp.angles;
+  const fitness::FitnessConfig fc = fitness::load_fitness_config(dir / "fitness/f1.json");
+
+  // Jobs: (candidate, angle, trial), the same trial seeds for every candidate.
+  struct Job {
+    std::size_t cand;
+    double angle;
+    int index;
+    std::uint64_t seed;
+  };
+  std::vector<Job> jobs;
+  {
+    Rng seeds(pp.seed);
+    std::vector<std::uint64_t> s;
+    for (std::size_t a = 0; a < angles.size(); ++a)
+      for (int i = 0; i < pp.trials; ++i) s.push_back(seeds.split());
+    for (std::size_t c = 0; c < cands.size(); ++c)
+      for (std::size_t a = 0; a < angles.size(); ++a)
+        for (int i = 0; i < pp.trials; ++i)
+          jobs.push_back({c, angles[a], i, s[a * static_cast<std::size_t>(pp.trials) + static_cast<std::size_t>(i)]});
+  }
+  log->info("validating {} candidates of {}: {} {} trials each on {} simulators", cands.size(), stage_dir.string(),
+            o.trials * static_cast<int>(angles.size()), o.protocol == fitness::Protocol::Straight ? "straight" : "turn",
+            o.workers);
+  std::mutex mu;
+  std::size_t next = 0, done = 0;
+  std::string failure;
+  auto worker = [&]() {
+    try {
+      OwnSimulator sim(o.physics);
+      fitness::RunnerOptions ro =
+          fitness::make_runner_options(fc, base.robot_type, "127.0.0.1", sim.agent_port(), sim.monitor_port());
+      if (sw) ro.gait_switch = sw;
+      fitness::EpisodeRunner runner(ro);
+      for (;;) {
+        Job job;
+        {
+          std::lock_guard<std::mutex> lock(mu);
+          if (next >= jobs.size() || !failure.empty()) return;
+          job = jobs[next++];
+        }
+        fitness::TrialRecord rec;
+        rec.index = job.index;
+        rec.angle = job.angle;
+        rec.seed = job.seed;
+        rec.outcome = runner.run(cands[job.cand].walk, fitness::protocol_goal(pp, job.angle), fitness::protocol_start(pp), job.seed);
+        std::lock_guard<std::mutex> lock(mu);
+        if (!rec.outcome.ok() && (rec.outcome.error->kind == fitness::EpisodeErrorKind::Connection ||
+                                  rec.outcome.error->kind == fitness::EpisodeErrorKind::Timeout)) {
+          failure = rec.outcome.error->message;
+          return;
+        }
+        cands[job.cand].records.push_back(std::move(rec));
+        if (++done % 100 == 0 || done == jobs.size()) log->info("validation: {}/{} trials", done, jobs.size());
+      }
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(mu);
+      if (failure.empty()) failure = e.what();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int i = 0; i < std::max(1, o.workers); ++i) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  if (!failure.empty()) throw std::runtime_error("validation of " + stage_dir.string() + ": " + failure);
+
+  nlohmann::json table_json = nlohmann::json::array();
+  for (Candidate& c : cands) {
+    int finished = 0;
+    double speed_sum = 0;
+    for (const auto& s : fitness::summarise_trials(pp, c.records)) {
+      c.falls += s.falls;
+      c.errors += s.errors;
+      finished += s.finished;
+      speed_sum += s.mean_speed_mps * s.finished;
+    }
+    c.finished = finished;
+    c.speed = finished > 0 ? speed_sum / finished : 0.0;
+    table_json.push_back({{"rank", c.rank}, {"training_fitness", c.fitness}, {"falls", c.falls}, {"errors", c.errors},
+                          {"finished", c.finished}, {"trials", static_cast<int>(c.records.size())},
+                          {"mean_speed_mps", c.speed}, {"parameters", c.parameters}});
+    log->info("validation: candidate {} (training fitness {:.3f}): {} falls, {} errors, {:.3f} m/s", c.rank, c.fitness,
+              c.falls, c.errors, c.speed);
+  }
+  // Fewest falls, then fewest errors, then the fastest; ties keep the training order.
+  const auto chosen = std::min_element(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) {
+    if (a.falls != b.falls) return a.falls < b.falls;
+    if (a.errors != b.errors) return a.errors < b.errors;
+    return a.speed > b.speed;
+  });
+  nlohmann::json out = best;
+  out["parameters"] = chosen->parameters;
+  out["fitness"] = chosen->fitness;
+  out["cost"] = chosen->cost;
+  out["validation"] = {{"protocol", o.protocol == fitness::Protocol::Straight ? "straight" : "turn"},
+                       {"trials_per_candidate", chosen->records.size()},
+                       {"physics", o.physics},
+                       {"seed", o.seed},
+                       {"chosen_rank", chosen->rank},
+                       {"candidates", table_json}};
+  const fs::path file = stage_dir / "validated.json";
+  agent_client::atomic_write_file(file, out.dump(2) + "\n");
+  log->info("validation: chose candidate {} ({} falls in {} trials, {:.3f} m/s): {}", chosen->rank, chosen->falls,
+            chosen->records.size(), chosen->speed, file.string());
+  return file;
+}
+
+}  // namespace gaitswarm::cli
