@@ -26,6 +26,7 @@ std::vector<pso::PbestEntry> to_entries(const net::Pool& p) {
 std::optional<std::string> check_pool(const std::vector<pso::PbestEntry>& pool, std::size_t k, const pso::SearchBox& box) {
   if (pool.size() != k) return std::to_string(pool.size()) + " members, the group has " + std::to_string(k);
   for (std::size_t i = 0; i < pool.size(); ++i) {
+    if (pool[i].position.empty()) continue;  // a slot without an evaluated point yet (cost null)
     if (pool[i].position.size() != box.dimension())
       return "member " + std::to_string(i) + " has " + std::to_string(pool[i].position.size()) +
              " values, the search space " + std::to_string(box.dimension());
@@ -143,7 +144,7 @@ std::error_code Agent::on_params(const net::Params& p) {
   try {
     if (!config_) {
       config_ = parse_train_config(p.config, "params.config");
-      backend_ = make_backend(*config_, opt_.sim);
+      backend_ = opt_.make_backend ? opt_.make_backend(*config_) : make_backend(*config_, opt_.sim);
     }
     if (p.particle < 0 || p.particle >= config_->agents_per_group() || p.group < 0) {
       logger("agent")->error("params with particle {} outside the group", p.particle);

@@ -167,12 +167,16 @@ std::error_code Master::on_swap_message(const std::shared_ptr<net::Session>& s, 
     return refuse("the next exchange is " + std::to_string(exchange_ + 1));
   // A lying or broken swap must not make a wrong-sized or out-of-box point the gbest, nor end
   // the run with an evaluation count its group cannot have reached.
-  const std::size_t dim = box_ ? box_->dimension()
-                               : (gbests_.empty() ? l.best.position.size() : gbests_.front().best.position.size());
-  if (l.best.position.size() != dim)
+  std::size_t dim = box_ ? box_->dimension() : 0;
+  for (const auto& gb : gbests_)  // without a box: the first gbest with a point fixed it
+    if (dim == 0) dim = gb.best.position.size();
+  if (dim == 0) dim = l.best.position.size();
+  // An empty lbest (the group has no evaluated point yet) carries no point to check.
+  if (!l.best.position.empty() && l.best.position.size() != dim)
     return refuse("position has " + std::to_string(l.best.position.size()) + " values, the search space " +
                   std::to_string(dim));
-  if (box_ && !box_->contains(l.best.position)) return refuse("position is outside the search box");
+  if (box_ && !l.best.position.empty() && !box_->contains(l.best.position))
+    return refuse("position is outside the search box");
   const auto most = l.exchange * static_cast<std::uint64_t>(opt_.config.exchange_period()) *
                     static_cast<std::uint64_t>(opt_.config.agents_per_group());
   if (l.evaluations > most)

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "gaitswarm/net/auth.hpp"
@@ -79,15 +80,19 @@ class Fields {
     v = j->get<std::uint64_t>();
   }
   void get(std::string_view key, double& v) {
+    if (const json* j = field(key)) finite_number(key, *j, "must be a number", v);
+  }
+  /// A cost: a finite number, or null for "no cost" (read as +infinity, the pso convention for
+  /// an unevaluated point). NaN and infinite numbers stay errors; the callers decide where a
+  /// null cost is allowed.
+  void get_cost(std::string_view key, double& v) {
     const json* j = field(key);
     if (!j) return;
-    if (!j->is_number()) return bad(key, "must be a number");
-    const double x = j->get<double>();
-    if (!std::isfinite(x)) {
-      fail(Errc::non_finite, "field \"" + std::string(key) + "\" is not finite");
+    if (j->is_null()) {
+      v = std::numeric_limits<double>::infinity();
       return;
     }
-    v = x;
+    finite_number(key, *j, "must be a number or null", v);
   }
   void get(std::string_view key, std::vector<double>& v, std::size_t max_len = 4096) {
     const json* j = field(key);
@@ -168,6 +173,12 @@ class Fields {
   void bad(std::string_view key, const std::string& what) {
     fail(Errc::bad_field, "field \"" + std::string(key) + "\" " + what);
   }
+  void finite_number(std::string_view key, const json& j, const std::string& type_error, double& v) {
+    if (!j.is_number()) return bad(key, type_error);
+    const double x = j.get<double>();
+    if (!std::isfinite(x)) return fail(Errc::non_finite, "field \"" + std::string(key) + "\" is not finite");
+    v = x;
+  }
   const json& obj_;
   std::string where_;
   std::set<std::string, std::less<>> seen_;
@@ -176,6 +187,9 @@ class Fields {
 };
 
 constexpr int kMaxIndex = 1 << 20;
+
+/// A cost on the wire: the number, or null when there is none (+infinity in memory).
+json cost_json(double cost) { return std::isfinite(cost) ? json(cost) : json(nullptr); }
 
 }  // namespace
 
@@ -240,11 +254,11 @@ void to_json(json& j, const Params& m) {
 }
 void to_json(json& j, const Report& m) {
   j = {{"iteration", m.iteration}, {"particle", m.particle}, {"position", m.position},
-       {"cost", m.cost}, {"evaluated", m.evaluated}, {"metrics", m.metrics},   {"eval_seconds", m.eval_seconds},
+       {"cost", cost_json(m.cost)}, {"evaluated", m.evaluated}, {"metrics", m.metrics},   {"eval_seconds", m.eval_seconds},
        {"state", m.state}};
 }
 void to_json(json& j, const PoolEntry& m) {
-  j = {{"position", m.position}, {"cost", m.cost}, {"origin", m.origin}};
+  j = {{"position", m.position}, {"cost", cost_json(m.cost)}, {"origin", m.origin}};
 }
 void to_json(json& j, const Pool& m) { j = {{"iteration", m.iteration}, {"members", m.members}}; }
 void to_json(json& j, const Lbest& m) {
@@ -323,12 +337,15 @@ std::error_code from_body(const json& b, Report& m, std::string* detail) {
   f.get("iteration", r.iteration);
   f.get("particle", r.particle, 0, kMaxIndex);
   f.get("position", r.position);
-  f.get("cost", r.cost);
+  f.get_cost("cost", r.cost);
   f.get("evaluated", r.evaluated);
   f.get("metrics", r.metrics);
   f.get("eval_seconds", r.eval_seconds);
   f.get_object("state", r.state, false);
   if (f.ok() && r.position.empty()) f.fail(Errc::bad_field, "field \"position\" is empty");
+  // null = no cost: only a report that says "not evaluated" before the particle had any.
+  if (f.ok() && r.evaluated && !std::isfinite(r.cost))
+    f.fail(Errc::bad_field, "field \"cost\" must be a number in an evaluated report");
   if (f.ok() && r.eval_seconds < 0.0) f.fail(Errc::bad_field, "field \"eval_seconds\" is negative");
   if (auto ec = f.finish(detail)) return ec;
   m = std::move(r);
@@ -338,9 +355,13 @@ std::error_code from_body(const json& b, PoolEntry& m, std::string* detail) {
   Fields f(b, "pool entry");
   PoolEntry r;
   f.get("position", r.position);
-  f.get("cost", r.cost);
+  f.get_cost("cost", r.cost);
   f.get("origin", r.origin, -1, std::int64_t{1} << 40);
-  if (f.ok() && r.position.empty()) f.fail(Errc::bad_field, "field \"position\" is empty");
+  // An empty entry (a slot no evaluated point reached yet) is {"position": [], "cost": null};
+  // every other entry has a point and a finite cost.
+  if (f.ok() && r.position.empty() && std::isfinite(r.cost)) f.fail(Errc::bad_field, "field \"position\" is empty");
+  if (f.ok() && !r.position.empty() && !std::isfinite(r.cost))
+    f.fail(Errc::bad_field, "field \"cost\" is null but the entry has a position");
   if (auto ec = f.finish(detail)) return ec;
   m = std::move(r);
   return {};
@@ -357,6 +378,7 @@ void get_members(Fields& f, std::string_view key, std::vector<PoolEntry>& out, b
     f.fail(Errc::bad_field, "field \"" + std::string(key) + "\" is too long");
     return;
   }
+  std::size_t dim = 0;
   for (const auto& e : *members) {
     PoolEntry pe;
     std::string d;
@@ -364,10 +386,12 @@ void get_members(Fields& f, std::string_view key, std::vector<PoolEntry>& out, b
       f.fail(ec, std::string(key) + ": " + d);
       return;
     }
-    if (!out.empty() && pe.position.size() != out.front().position.size()) {
+    // Empty entries (no point yet) have no dimension; every other one has the same.
+    if (!pe.position.empty() && dim != 0 && pe.position.size() != dim) {
       f.fail(Errc::bad_field, std::string(key) + " have different dimensions");
       return;
     }
+    if (dim == 0) dim = pe.position.size();
     out.push_back(std::move(pe));
   }
   if (!allow_empty && out.empty()) f.fail(Errc::bad_field, "field \"" + std::string(key) + "\" is empty");

@@ -144,7 +144,8 @@ std::error_code SwapDaemon::on_master_message(const net::Envelope& e) {
       log()->debug("group {}: stale gbest of exchange {}", opt_.group, g.exchange);
       return {};
     }
-    if (g.best.position.size() != lp_->entries().front().position.size() || (box_ && !box_->contains(g.best.position))) {
+    // An empty gbest (no group has evaluated a point yet) changes nothing; any other must fit.
+    if (!g.best.position.empty() && (g.best.position.size() != dimension() || (box_ && !box_->contains(g.best.position)))) {
       log()->error("group {}: gbest of exchange {} has the wrong dimension or lies outside the search box; dropped",
                    opt_.group, g.exchange);
       return net::Errc::bad_field;
@@ -306,9 +307,7 @@ std::error_code SwapDaemon::on_agent_message(const std::shared_ptr<net::Session>
     const auto p = r.state.get<pso::Particle>();
     // The search space fixes the dimension (a first report must not choose it); the pbest the
     // state carries goes into the pool, so it must lie in the box.
-    const std::size_t dim = box_ ? box_->dimension()
-                                 : (lp_->entries().front().position.empty() ? r.position.size()
-                                                                            : lp_->entries().front().position.size());
+    const std::size_t dim = dimension() != 0 ? dimension() : r.position.size();
     if (p.slot != slot) return refuse("its state is of slot " + std::to_string(p.slot));
     if (r.position.size() != dim || p.position.size() != dim || p.pbest.size() != dim)
       return refuse("position or state has the wrong dimension (search space: " + std::to_string(dim) + ")");
@@ -320,7 +319,7 @@ std::error_code SwapDaemon::on_agent_message(const std::shared_ptr<net::Session>
     return net::Errc::bad_field;
   }
   json line = {{"t", unix_time()},        {"group", opt_.group},    {"agent", s->peer().address},
-               {"particle", slot},        {"iteration", r.iteration}, {"cost", r.cost},
+               {"particle", slot},        {"iteration", r.iteration}, {"cost", pso::cost_to_json(r.cost)},
                {"evaluated", r.evaluated}, {"position", r.position}, {"metrics", r.metrics},
                {"eval_seconds", r.eval_seconds}, {"state", r.state}};
   if (!owner) {
@@ -359,11 +358,12 @@ void SwapDaemon::complete_iteration() {
   std::fill(lent_at_.begin(), lent_at_.end(), std::nullopt);
   const auto d = static_cast<std::int64_t>(iteration_);
   if (pso::is_exchange_iteration(d, config_->exchange_period())) {
-    const auto lb = lp_->lbest();
     net::Lbest l;
     l.exchange = iteration_ / static_cast<std::uint64_t>(config_->exchange_period());
     l.group = opt_.group;
-    l.best = to_wire(*lb);
+    // No slot evaluated yet (every first evaluation given up): an empty lbest, which the
+    // master's Elite Pool ignores.
+    l.best = to_wire(lp_->lbest().value_or(pso::PbestEntry{}));
     l.evaluations = evaluations_;
     pending_lbest_ = l;
     phase_ = Phase::awaiting_gbest;
@@ -464,6 +464,13 @@ void SwapDaemon::schedule_straggler_check() {
     check_stragglers();
     schedule_straggler_check();
   });
+}
+
+std::size_t SwapDaemon::dimension() const {
+  if (box_) return box_->dimension();
+  for (const auto& e : lp_->entries())
+    if (!e.position.empty()) return e.position.size();
+  return 0;
 }
 
 double SwapDaemon::straggler_deadline_s() const {

@@ -91,11 +91,14 @@ class Cluster {
     return fut.get();
   }
 
-  std::uint16_t start_master() {
-    return on_io([this] {
+  /// Starts (or, after a stop, restarts: `resume` continues the checkpointed run) the master.
+  std::uint16_t start_master(bool resume = false) {
+    master_finished_ = false;
+    return on_io([this, resume] {
       master::MasterOptions o;
       o.config = config_;
       o.out_dir = dir_ / "master";
+      o.resume = resume;
       o.session = fast_session();
       master_ = std::make_unique<master::Master>(io_, o, cluster_token());
       master_->start([this](int) { master_finished_ = true; });
@@ -103,16 +106,19 @@ class Cluster {
     });
   }
 
-  void start_swap(int group) {
-    on_io([this, group] {
+  /// Starts (or restarts, `resume`: from its checkpoint and journal) group `group`'s swap.
+  void start_swap(int group, bool resume = false) {
+    on_io([this, group, resume] {
       slave_swap::SwapOptions o;
       o.master_port = master_->port();
       o.group = group;
       o.state_dir = dir_ / "master";
+      o.resume = resume;
       o.session = fast_session();
       o.retry_s = 10;
       auto s = std::make_unique<slave_swap::SwapDaemon>(io_, o, cluster_token());
-      s->start([](int) {});
+      swap_finished_[group] = false;
+      s->start([this, group](int) { swap_finished_[group] = true; });
       swaps_[group] = std::move(s);
       return 0;
     });
@@ -125,11 +131,15 @@ class Cluster {
     return port;
   }
 
-  void start_agent(int group) {
+  /// `make_backend`: the agent's fitness backend (fault injection), default the config's.
+  void start_agent(int group,
+                   std::function<std::unique_ptr<agent_client::FitnessBackend>(const agent_client::TrainConfig&)>
+                       make_backend = {}) {
     const std::uint16_t port = agent_port(group);
-    on_io([this, port] {
+    on_io([this, port, make_backend] {
       agent_client::AgentOptions o;
       o.swap_port = port;
+      o.make_backend = make_backend;
       o.session = fast_session();
       o.retry_s = 10;
       auto a = std::make_unique<agent_client::Agent>(io_, o, cluster_token());
@@ -137,6 +147,34 @@ class Cluster {
       agents_.push_back(std::move(a));
       return 0;
     });
+  }
+
+  /// Stops the agents (as their processes would die with the run).
+  void stop_agents() {
+    on_io([this] {
+      for (auto& a : agents_) a->stop();
+      return 0;
+    });
+  }
+  /// The master's stop (Ctrl-C / SIGTERM of `gaitswarm master`): the swaps are told to stop.
+  void stop_master(const std::string& reason) {
+    on_io([this, reason] {
+      master_->request_stop(reason);
+      return 0;
+    });
+  }
+  bool wait_swap_finished(int group, std::chrono::milliseconds timeout) {
+    return wait_until([&] { return on_io([&] { return swap_finished_.at(group); }); }, timeout);
+  }
+  std::uint64_t swap_evaluations(int group) { return on_io([&] { return swaps_.at(group)->evaluations(); }); }
+
+  /// The lines of group `group`'s evaluation journal.
+  std::vector<nlohmann::json> journal(int group) const {
+    std::vector<nlohmann::json> lines;
+    std::ifstream in(master_dir() / ("evaluations_g" + std::to_string(group) + ".jsonl"));
+    std::string line;
+    while (std::getline(in, line)) lines.push_back(nlohmann::json::parse(line));
+    return lines;
   }
 
   bool wait_finished(std::chrono::milliseconds timeout) {
@@ -199,6 +237,7 @@ class Cluster {
   std::map<int, std::unique_ptr<slave_swap::SwapDaemon>> swaps_;
   std::vector<std::unique_ptr<agent_client::Agent>> agents_;
   std::atomic<bool> master_finished_{false};
+  std::map<int, bool> swap_finished_;  // io thread only
 };
 
 }  // namespace gaitswarm::test

@@ -155,6 +155,44 @@ TEST(Message, NonFiniteFitnessIsRejected) {
             Errc::non_finite);
 }
 
+TEST(Message, NullCostOnlyWhereNothingWasEvaluated) {
+  const json report = {{"iteration", 0}, {"particle", 1}, {"position", {1.0, 2.0}}, {"cost", nullptr},
+                       {"evaluated", false}, {"metrics", json::object()}, {"eval_seconds", 0.0}, {"state", json::object()}};
+  Report r;
+  std::string detail;
+  // A first evaluation given up: not evaluated, no cost yet (+inf), and it round-trips as null.
+  ASSERT_FALSE(from_body(report, r, &detail)) << detail;
+  EXPECT_EQ(r.cost, std::numeric_limits<double>::infinity());
+  json back;
+  to_json(back, r);
+  EXPECT_TRUE(back.at("cost").is_null());
+  json evaluated = report;
+  evaluated["evaluated"] = true;  // an evaluated report must carry its cost
+  EXPECT_EQ(from_body(evaluated, r, &detail), Errc::bad_field);
+  EXPECT_NE(detail.find("field \"cost\" must be a number"), std::string::npos) << detail;
+  json nan = report;
+  nan["cost"] = std::numeric_limits<double>::quiet_NaN();  // still no way in for NaN
+  EXPECT_EQ(from_body(nan, r, &detail), Errc::non_finite);
+
+  // A pool entry without a point is {"position": [], "cost": null}; every other needs both.
+  const json empty = {{"position", json::array()}, {"cost", nullptr}, {"origin", -1}};
+  PoolEntry e;
+  ASSERT_FALSE(from_body(empty, e, &detail)) << detail;
+  EXPECT_TRUE(e.position.empty());
+  EXPECT_EQ(e.cost, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(from_body(json{{"position", {1.0}}, {"cost", nullptr}, {"origin", -1}}, e, &detail), Errc::bad_field);
+  EXPECT_EQ(from_body(json{{"position", json::array()}, {"cost", 1.0}, {"origin", -1}}, e, &detail), Errc::bad_field);
+  Pool p;
+  ASSERT_FALSE(from_body(json{{"iteration", 1},
+                              {"members", {empty, {{"position", {1.0, 2.0}}, {"cost", 0.5}, {"origin", 1}},
+                                           {{"position", {3.0, 4.0}}, {"cost", 0.25}, {"origin", 2}}}}},
+                         p, &detail))
+      << detail;
+  ASSERT_EQ(p.members.size(), 3U);
+  Lbest l;
+  EXPECT_FALSE(from_body(json{{"exchange", 1}, {"group", 0}, {"best", empty}, {"evaluations", 0}}, l, &detail)) << detail;
+}
+
 TEST(Message, PoolMembersMustShareDimension) {
   Pool p;
   std::string detail;

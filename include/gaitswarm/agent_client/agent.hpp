@@ -39,6 +39,9 @@ struct AgentOptions {
   /// Fault injection (tests, `gaitswarm agent --slowdown`): every evaluation takes this many
   /// times its real duration (the worker sleeps for the rest). 1 = off.
   double slowdown = 1.0;
+  /// Fault injection (in-process tests): builds the fitness backend instead of make_backend(),
+  /// e.g. one whose evaluations fail. Empty = make_backend(config, sim).
+  std::function<std::unique_ptr<FitnessBackend>(const TrainConfig&)> make_backend;
 };
 
 class Agent {

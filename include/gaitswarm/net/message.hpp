@@ -98,17 +98,22 @@ struct Report {
   std::uint64_t iteration = 0;
   int particle = 0;
   std::vector<double> position;
-  double cost = 0.0;       ///< finite; lower is better (pso convention)
-  bool evaluated = true;   ///< false: position left the box and was not evaluated (cost = pbest's)
+  /// Lower is better (pso convention). Finite when `evaluated`; otherwise the pbest's cost,
+  /// which is +infinity (null on the wire) while the particle has none yet (a first
+  /// evaluation given up after repeated failures).
+  double cost = 0.0;
+  bool evaluated = true;   ///< false: not evaluated (left the box, or failed repeatedly); cost = pbest's
   std::map<std::string, double> metrics;
   double eval_seconds = 0.0;
   nlohmann::json state = nlohmann::json::object();
 };
 
-/// One entry of a pool (LP or EP): a pbest/lbest/gbest point.
+/// One entry of a pool (LP or EP): a pbest/lbest/gbest point. An empty entry (a slot that
+/// holds no evaluated point yet) is {"position": [], "cost": null}; every other entry has a
+/// point and a finite cost.
 struct PoolEntry {
   std::vector<double> position;
-  double cost = 0.0;         ///< finite; lower is better
+  double cost = 0.0;         ///< lower is better; +infinity (null) exactly for an empty entry
   std::int64_t origin = -1;  ///< global particle id that found it, -1 unknown
 };
 

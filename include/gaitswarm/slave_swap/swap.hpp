@@ -87,6 +87,8 @@ class SwapDaemon {
   /// Straggler deadline: a timer tick hands overdue particles to agents that are done.
   void schedule_straggler_check();
   void check_stragglers();
+  /// Dimension of the search space: the box's, else that of the pool's points (0: none yet).
+  std::size_t dimension() const;
   /// The deadline in force: the configured one, or the automatic one from eval_times_.
   double straggler_deadline_s() const;
   /// A slot whose agent reported this iteration and is not evaluating a borrowed particle.
