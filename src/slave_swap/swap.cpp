@@ -401,6 +401,9 @@ void SwapDaemon::checkpoint() {
             {"last_pool", last_pool_ ? json(*last_pool_) : json(nullptr)},
             {"lp", lp},
             {"states", states_},
+            // Slots of the iteration in progress whose reports are in states_, lp and
+            // evaluations already (a stop from the master mid-iteration): not replayed on resume.
+            {"reported", reported_},
             {"evaluations", evaluations_},
             {"config", params_config_},
             {"seed", seed_}};
@@ -433,13 +436,21 @@ void SwapDaemon::load_checkpoint() {
   }
   const std::size_t k = states_.size();
   reported_.assign(k, false);
+  if (const auto it = j.find("reported"); it != j.end()) {  // absent in checkpoints of older builds
+    reported_ = it->get<std::vector<bool>>();
+    const bool any = std::find(reported_.begin(), reported_.end(), true) != reported_.end();
+    if (reported_.size() != k || (any && phase_ != Phase::evaluating))
+      throw std::runtime_error(checkpoint_file_.string() + ": \"reported\" does not match the states");
+  }
+  const auto in_checkpoint = static_cast<std::size_t>(std::count(reported_.begin(), reported_.end(), true));
   agents_.assign(k, nullptr);
   lent_to_.assign(k, {});
   lent_at_.assign(k, std::nullopt);
   taken_over_.assign(k, std::nullopt);
   lent_iteration_.assign(k, std::nullopt);
   iteration_started_ = Clock::now();
-  // Reports journaled after the checkpoint belong to the iteration in progress: re-apply them.
+  // Reports journaled after the checkpoint belong to the iteration in progress: re-apply the
+  // ones the checkpoint does not hold yet (each evaluation is counted exactly once).
   std::size_t replayed = 0;
   for (const auto& line : agent_client::Journal::read(journal_file_)) {
     if (phase_ != Phase::evaluating) break;
@@ -450,8 +461,9 @@ void SwapDaemon::load_checkpoint() {
     ++replayed;
   }
   journal_ = std::make_unique<agent_client::Journal>(journal_file_);
-  log()->info("group {}: resumed run {} at iteration {} ({} evaluations, {} replayed from the journal)",
-              opt_.group, run_id_, iteration_, evaluations_, replayed);
+  log()->info("group {}: resumed run {} at iteration {} ({} evaluations, {} reports of this iteration in the "
+              "checkpoint, {} replayed from the journal)",
+              opt_.group, run_id_, iteration_, evaluations_, in_checkpoint, replayed);
 }
 
 // ---- stragglers -------------------------------------------------------------------------------

@@ -27,6 +27,36 @@ json two_agent_config(int budget) {
   return cfg;
 }
 
+TEST(SwapResume, StopInTheMiddleOfAnIterationCountsEveryEvaluationOnce) {
+  Cluster c(two_agent_config(40));
+  c.start_master();
+  c.start_swap(0);
+  c.start_agent(0);  // one agent of two: iteration 0 stays open after its report
+  ASSERT_TRUE(wait_until([&] { return c.swap_evaluations(0) == 1; }, 20s));
+
+  c.stop_master("interrupted");  // Ctrl-C of the master in the middle of iteration 0
+  ASSERT_TRUE(c.wait_swap_finished(0, 10s));
+  ASSERT_TRUE(c.wait_finished(10s));
+  ASSERT_EQ(evaluated_lines(c.journal(0)), 1U);
+
+  c.start_master(/*resume=*/true);
+  c.start_swap(0, /*resume=*/true);
+  // The report is in the checkpoint and in the journal: it is counted once, not replayed.
+  EXPECT_EQ(c.swap_evaluations(0), 1U);
+  EXPECT_EQ(c.swap_iteration(0), 0U);
+
+  c.start_agent(0);
+  c.start_agent(0);
+  ASSERT_TRUE(c.wait_finished(60s));
+  ASSERT_TRUE(c.wait_swap_finished(0, 10s));
+  c.expect_undisturbed_run();
+  const auto journal = c.journal(0);
+  // Every journaled evaluation counted exactly once by the swap, and the master's count is the
+  // evaluations of the iterations before its last exchange (one exchange per iteration).
+  EXPECT_EQ(c.swap_evaluations(0), evaluated_lines(journal));
+  EXPECT_EQ(c.evaluations(), evaluated_lines(journal, c.exchanges()));
+}
+
 /// The config's function, whose first `failures` evaluations throw (a simulator that is away).
 class FailingBackend final : public agent_client::FitnessBackend {
  public:
