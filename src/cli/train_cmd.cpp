@@ -30,6 +30,7 @@
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/common/log.hpp"
 #include "gaitswarm/master/history.hpp"
+#include "gaitswarm/master/master.hpp"
 #include "gaitswarm/net/auth.hpp"
 
 namespace gaitswarm::cli {
@@ -185,6 +186,13 @@ int run_train(const TrainArgs& a) {
     fs::copy_file(a.config, dir / "config.json", fs::copy_options::overwrite_existing);
   }
   const auto config = agent_client::load_train_config(dir / "config.json");
+  if (resume) {
+    if (const auto reason = master::finished_run(config, dir)) {
+      // Nothing to evaluate: start no process, leave the results as they are.
+      log->info("run in {} already finished ({}); nothing to do, results unchanged", dir.string(), *reason);
+      return 0;
+    }
+  }
 
   std::vector<std::string> token_args;
   if (!a.token_file.empty()) {

@@ -28,6 +28,26 @@ std::string utc_stamp(const char* fmt) {
 }
 }  // namespace
 
+std::optional<std::string> stop_reason(const agent_client::TrainConfig& config, std::uint64_t evaluations,
+                                       double best_cost, double elapsed_s) {
+  const auto& d = config.distributed;
+  if (evaluations >= static_cast<std::uint64_t>(config.run.max_evaluations)) return "evaluation budget";
+  if (d.target_cost && best_cost <= *d.target_cost) return "target cost";
+  if (d.wall_time_s > 0 && elapsed_s >= d.wall_time_s) return "wall time";
+  return std::nullopt;
+}
+
+std::optional<std::string> finished_run(const agent_client::TrainConfig& config, const std::filesystem::path& out_dir) {
+  const auto file = out_dir / "master.json";
+  if (!std::filesystem::exists(file)) return std::nullopt;
+  const json j = json::parse(agent_client::read_file(file));
+  const auto evals = j.at("group_evals").get<std::vector<std::uint64_t>>();
+  pso::PbestEntry best;
+  pso::from_json(j.at("best"), best);
+  return stop_reason(config, std::accumulate(evals.begin(), evals.end(), std::uint64_t{0}), best.cost,
+                     j.at("elapsed_s").get<double>());
+}
+
 Master::Master(asio::io_context& io, MasterOptions options, net::Token token)
     : io_(io), opt_(std::move(options)), token_(std::move(token)), timer_(io),
       alive_(std::make_shared<bool>(true)) {
@@ -50,6 +70,7 @@ void Master::start(std::function<void(int)> on_finished) {
   std::filesystem::create_directories(opt_.out_dir);
   if (opt_.resume && std::filesystem::exists(opt_.out_dir / "master.json")) load_checkpoint();
   started_at_ = Clock::now();
+  const auto finished_before = started_ ? stop_reason() : std::nullopt;  // started_: resumed
   evaluations_at_start_ = evaluations();
   exchange_log_ = std::make_unique<agent_client::Journal>(opt_.out_dir / "exchanges.jsonl");
   if (opt_.status_listen) {
@@ -87,6 +108,14 @@ void Master::start(std::function<void(int)> on_finished) {
         pending_.push_back(s);
       });
   if (!opt_.port_file.empty()) agent_client::atomic_write_file(opt_.port_file, std::to_string(port()) + "\n");
+  if (finished_before) {
+    // A resume of a run that had stopped on its budget (target, wall time): nothing to do, and
+    // the results stay as they are (no exchange, best.json not rewritten).
+    stopping_ = *finished_before;
+    log()->info("run {} already finished ({}): {} evaluations, {} exchanges, best cost {}; nothing to do",
+                run_id_, *finished_before, evaluations(), exchange_, best_.cost);
+    return finish();
+  }
   log()->info("run {}: listening on port {}, waiting for {} swap groups", run_id_, port(), swaps_.size());
   tick();
 }
@@ -226,11 +255,7 @@ void Master::complete_exchange() {
 }
 
 std::optional<std::string> Master::stop_reason() const {
-  const auto& d = opt_.config.distributed;
-  if (evaluations() >= static_cast<std::uint64_t>(opt_.config.run.max_evaluations)) return "evaluation budget";
-  if (d.target_cost && best_.cost <= *d.target_cost) return "target cost";
-  if (d.wall_time_s > 0 && elapsed_s() >= d.wall_time_s) return "wall time";
-  return std::nullopt;
+  return master::stop_reason(opt_.config, evaluations(), best_.cost, elapsed_s());
 }
 
 double Master::elapsed_s() const {

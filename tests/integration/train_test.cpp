@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 namespace {
 
@@ -177,12 +178,17 @@ void expect_results(const TrainRun& r, int groups, int agents, int budget) {
   EXPECT_FALSE(slurp(r.run_dir() / "exchanges.jsonl").empty());
 }
 
+/// Waits for a run without faults to end and checks it (exit 0, expect_results).
+void expect_clean_finish(TrainRun& r, int groups, int agents, int budget) {
+  ASSERT_TRUE(r.wait_exit(120s)) << r.log();
+  ASSERT_EQ(r.exit_code(), 0) << r.log();
+  expect_results(r, groups, agents, budget);
+}
+
 TEST(Train, SmallRastriginRunEndToEnd) {
   constexpr int kGroups = 2, kAgents = 3, kBudget = 1500;
   TrainRun r(kGroups, kAgents, 5, kBudget, 0.0);
-  ASSERT_TRUE(r.wait_exit(120s)) << r.log();
-  ASSERT_EQ(r.exit_code(), 0) << r.log();
-  expect_results(r, kGroups, kAgents, kBudget);
+  ASSERT_NO_FATAL_FAILURE(expect_clean_finish(r, kGroups, kAgents, kBudget));
   const auto best = read_json(r.run_dir() / "best.json");
   // Random points of rastrigin10 cost ~100 or more; 1500 evaluations of PCLPSO do far better.
   EXPECT_LT((*best)["cost"].get<double>(), 40.0);
@@ -204,6 +210,66 @@ TEST(Train, SurvivesKillNineOfSwapAgentAndMaster) {
   ASSERT_TRUE(r.wait_exit(180s)) << r.log();
   ASSERT_EQ(r.exit_code(), 0) << r.log();
   expect_results(r, kGroups, kAgents, kBudget);
+}
+
+/// Runs `gaitswarm ARGS...` to its end (at most `timeout`, then SIGKILL); its exit code, or -1
+/// if it had to be killed. stdout and stderr go to `log`.
+int run_gaitswarm(const std::vector<std::string>& args, const fs::path& log, std::chrono::milliseconds timeout) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::unsetenv("GAITSWARM_TOKEN");
+    std::freopen(log.c_str(), "w", stderr);
+    std::freopen(log.c_str(), "a", stdout);
+    std::vector<char*> argv{const_cast<char*>(GAITSWARM_BINARY)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(GAITSWARM_BINARY, argv.data());
+    ::_exit(127);
+  }
+  int st = 0;
+  if (!wait_for([&] { return ::waitpid(pid, &st, WNOHANG) == pid; }, timeout)) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+    return -1;
+  }
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+/// The files a resume of a finished run must leave as they are.
+std::map<std::string, std::string> results_of(const fs::path& run, int groups) {
+  std::map<std::string, std::string> files;
+  for (std::string f : {"best.json", "master.json", "exchanges.jsonl", "progress.json", "history.csv"})
+    files[f] = slurp(run / f);
+  for (int g = 0; g < groups; ++g) {
+    for (std::string f : {"evaluations_g", "swap_g"}) {
+      const std::string name = f + std::to_string(g) + (f == "swap_g" ? ".json" : ".jsonl");
+      files[name] = slurp(run / name);
+    }
+  }
+  return files;
+}
+
+TEST(Train, ResumeOfAFinishedRunStopsAtOnce) {
+  constexpr int kGroups = 1, kAgents = 3, kBudget = 300;
+  TrainRun r(kGroups, kAgents, 2, kBudget, 0.0);
+  ASSERT_NO_FATAL_FAILURE(expect_clean_finish(r, kGroups, kAgents, kBudget));
+  const auto before = results_of(r.run_dir(), kGroups);
+
+  // `train --resume`: nothing is started, nothing evaluated, the results stay as they are.
+  const fs::path train_log = r.run_dir().parent_path() / "resume_train.log";
+  ASSERT_EQ(run_gaitswarm({"train", "--resume", r.run_dir().string()}, train_log, 60s), 0) << slurp(train_log);
+  EXPECT_NE(slurp(train_log).find("already finished (evaluation budget)"), std::string::npos) << slurp(train_log);
+  EXPECT_EQ(results_of(r.run_dir(), kGroups), before);
+
+  // `master --resume` by hand: it stops at once, with a line that says so, and writes nothing.
+  const fs::path master_log = r.run_dir().parent_path() / "resume_master.log";
+  ASSERT_EQ(run_gaitswarm({"master", "--config", (r.run_dir() / "config.json").string(), "--out", r.run_dir().string(),
+                           "--listen", "127.0.0.1:0", "--token-file", (r.run_dir() / "token").string(), "--resume"},
+                          master_log, 60s),
+            0)
+      << slurp(master_log);
+  EXPECT_NE(slurp(master_log).find("already finished (evaluation budget)"), std::string::npos) << slurp(master_log);
+  EXPECT_EQ(results_of(r.run_dir(), kGroups), before);
 }
 
 }  // namespace

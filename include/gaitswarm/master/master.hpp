@@ -41,6 +41,15 @@ struct MasterOptions {
   std::function<nlohmann::json(const std::vector<double>&)> describe;
 };
 
+/// Why a run with these totals stops (evaluation budget, target cost, wall time), or nothing.
+std::optional<std::string> stop_reason(const agent_client::TrainConfig& config, std::uint64_t evaluations,
+                                       double best_cost, double elapsed_s);
+
+/// The stop reason of the run checkpointed in `out_dir`/master.json if that run has finished
+/// already (a resume would have nothing to do); nothing when there is no checkpoint or the run
+/// goes on. Throws on an unreadable checkpoint.
+std::optional<std::string> finished_run(const agent_client::TrainConfig& config, const std::filesystem::path& out_dir);
+
 class Master {
  public:
   Master(net::asio::io_context& io, MasterOptions options, net::Token token);
@@ -49,7 +58,8 @@ class Master {
   Master& operator=(const Master&) = delete;
 
   /// Binds, loads the checkpoint (resume). `on_finished(0)` fires once the run stopped and the
-  /// results are written. Throws on bind failure or an unreadable checkpoint.
+  /// results are written; already within start() when the resumed run had finished before
+  /// (its results are left untouched). Throws on bind failure or an unreadable checkpoint.
   void start(std::function<void(int)> on_finished);
   /// Stop command: results so far are written, swaps are told to stop.
   void request_stop(const std::string& reason);
