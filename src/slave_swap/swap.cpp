@@ -144,7 +144,8 @@ std::error_code SwapDaemon::on_master_message(const net::Envelope& e) {
       log()->debug("group {}: stale gbest of exchange {}", opt_.group, g.exchange);
       return {};
     }
-    if (g.best.position.size() != lp_->entries().front().position.size() || (box_ && !box_->contains(g.best.position))) {
+    // An empty gbest (no group has evaluated a point yet) changes nothing; any other must fit.
+    if (!g.best.position.empty() && (g.best.position.size() != dimension() || (box_ && !box_->contains(g.best.position)))) {
       log()->error("group {}: gbest of exchange {} has the wrong dimension or lies outside the search box; dropped",
                    opt_.group, g.exchange);
       return net::Errc::bad_field;
@@ -306,9 +307,7 @@ std::error_code SwapDaemon::on_agent_message(const std::shared_ptr<net::Session>
     const auto p = r.state.get<pso::Particle>();
     // The search space fixes the dimension (a first report must not choose it); the pbest the
     // state carries goes into the pool, so it must lie in the box.
-    const std::size_t dim = box_ ? box_->dimension()
-                                 : (lp_->entries().front().position.empty() ? r.position.size()
-                                                                            : lp_->entries().front().position.size());
+    const std::size_t dim = dimension() != 0 ? dimension() : r.position.size();
     if (p.slot != slot) return refuse("its state is of slot " + std::to_string(p.slot));
     if (r.position.size() != dim || p.position.size() != dim || p.pbest.size() != dim)
       return refuse("position or state has the wrong dimension (search space: " + std::to_string(dim) + ")");
@@ -320,7 +319,7 @@ std::error_code SwapDaemon::on_agent_message(const std::shared_ptr<net::Session>
     return net::Errc::bad_field;
   }
   json line = {{"t", unix_time()},        {"group", opt_.group},    {"agent", s->peer().address},
-               {"particle", slot},        {"iteration", r.iteration}, {"cost", r.cost},
+               {"particle", slot},        {"iteration", r.iteration}, {"cost", pso::cost_to_json(r.cost)},
                {"evaluated", r.evaluated}, {"position", r.position}, {"metrics", r.metrics},
                {"eval_seconds", r.eval_seconds}, {"state", r.state}};
   if (!owner) {
@@ -359,11 +358,12 @@ void SwapDaemon::complete_iteration() {
   std::fill(lent_at_.begin(), lent_at_.end(), std::nullopt);
   const auto d = static_cast<std::int64_t>(iteration_);
   if (pso::is_exchange_iteration(d, config_->exchange_period())) {
-    const auto lb = lp_->lbest();
     net::Lbest l;
     l.exchange = iteration_ / static_cast<std::uint64_t>(config_->exchange_period());
     l.group = opt_.group;
-    l.best = to_wire(*lb);
+    // No slot evaluated yet (every first evaluation given up): an empty lbest, which the
+    // master's Elite Pool ignores.
+    l.best = to_wire(lp_->lbest().value_or(pso::PbestEntry{}));
     l.evaluations = evaluations_;
     pending_lbest_ = l;
     phase_ = Phase::awaiting_gbest;
@@ -401,6 +401,9 @@ void SwapDaemon::checkpoint() {
             {"last_pool", last_pool_ ? json(*last_pool_) : json(nullptr)},
             {"lp", lp},
             {"states", states_},
+            // Slots of the iteration in progress whose reports are in states_, lp and
+            // evaluations already (a stop from the master mid-iteration): not replayed on resume.
+            {"reported", reported_},
             {"evaluations", evaluations_},
             {"config", params_config_},
             {"seed", seed_}};
@@ -433,13 +436,21 @@ void SwapDaemon::load_checkpoint() {
   }
   const std::size_t k = states_.size();
   reported_.assign(k, false);
+  if (const auto it = j.find("reported"); it != j.end()) {  // absent in checkpoints of older builds
+    reported_ = it->get<std::vector<bool>>();
+    const bool any = std::find(reported_.begin(), reported_.end(), true) != reported_.end();
+    if (reported_.size() != k || (any && phase_ != Phase::evaluating))
+      throw std::runtime_error(checkpoint_file_.string() + ": \"reported\" does not match the states");
+  }
+  const auto in_checkpoint = static_cast<std::size_t>(std::count(reported_.begin(), reported_.end(), true));
   agents_.assign(k, nullptr);
   lent_to_.assign(k, {});
   lent_at_.assign(k, std::nullopt);
   taken_over_.assign(k, std::nullopt);
   lent_iteration_.assign(k, std::nullopt);
   iteration_started_ = Clock::now();
-  // Reports journaled after the checkpoint belong to the iteration in progress: re-apply them.
+  // Reports journaled after the checkpoint belong to the iteration in progress: re-apply the
+  // ones the checkpoint does not hold yet (each evaluation is counted exactly once).
   std::size_t replayed = 0;
   for (const auto& line : agent_client::Journal::read(journal_file_)) {
     if (phase_ != Phase::evaluating) break;
@@ -450,8 +461,9 @@ void SwapDaemon::load_checkpoint() {
     ++replayed;
   }
   journal_ = std::make_unique<agent_client::Journal>(journal_file_);
-  log()->info("group {}: resumed run {} at iteration {} ({} evaluations, {} replayed from the journal)",
-              opt_.group, run_id_, iteration_, evaluations_, replayed);
+  log()->info("group {}: resumed run {} at iteration {} ({} evaluations, {} reports of this iteration in the "
+              "checkpoint, {} replayed from the journal)",
+              opt_.group, run_id_, iteration_, evaluations_, in_checkpoint, replayed);
 }
 
 // ---- stragglers -------------------------------------------------------------------------------
@@ -464,6 +476,13 @@ void SwapDaemon::schedule_straggler_check() {
     check_stragglers();
     schedule_straggler_check();
   });
+}
+
+std::size_t SwapDaemon::dimension() const {
+  if (box_) return box_->dimension();
+  for (const auto& e : lp_->entries())
+    if (!e.position.empty()) return e.position.size();
+  return 0;
 }
 
 double SwapDaemon::straggler_deadline_s() const {
