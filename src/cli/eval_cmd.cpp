@@ -36,6 +36,7 @@ struct EvalOptions {
   std::string params_file;
   std::string straight_params_file;
   double switch_blend_s = 0.5;
+  double switch_turn_rate = 0.15;
   std::string table_file;
   std::string fitness_file;
   std::string protocol = "straight";
@@ -138,6 +139,7 @@ int run_eval(const EvalOptions& o) {
       throw ConfigError("--straight-params: robot type " + std::to_string(sw.straight.robot_type) + ", --params: " +
                         std::to_string(walk.robot_type));
     sw.blend_s = o.switch_blend_s;
+    sw.turn_threshold = o.switch_turn_rate;
     ro.gait_switch = sw;
   }
   fitness::EpisodeRunner runner(ro);
@@ -203,6 +205,10 @@ void add_eval(CLI::App& app, int& exit_code) {
   sub->add_option("--straight-params", o->straight_params_file,
                   "second parameter set, used while walking straight; --params is then used while turning, "
                   "switched while walking (layered learning: stage 1 here, stage 2 in --params)");
+  sub->add_option("--switch-turn-rate", o->switch_turn_rate,
+                  "turn request (rad/s) above which the --params set is used, below half of it the straight set")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
   sub->add_option("--switch-blend", o->switch_blend_s, "seconds of blending at a parameter-set switch")
       ->check(CLI::Range(0.0, 5.0))->capture_default_str();
   sub->add_option("--table", o->table_file, "optimised parameters' table (default configs/walk/parameters.json)");
