@@ -121,22 +121,24 @@ TEST_F(GaitRun, TrainsAGaitAndTheResultWalks) {
   EXPECT_GE(w.at("distance_m").get<double>(), 2.0);
 }
 
+/// A tiny gait training stage (4 evaluations, 1 group of 2 agents) for the layered tests.
+json tiny_stage(const std::string& fitness, int seed) {
+  return json{{"algorithm", "pclpso"},
+              {"objective",
+               {{"function", "gait"},
+                {"parameter_space", "configs/walk/parameters.json"},
+                {"base", "configs/walk/default.json"},
+                {"fitness", fitness},
+                {"init_spread", 0.05}}},
+              {"max_evaluations", 4},
+              {"seed", seed},
+              {"swarm", {{"groups", 1}, {"agents_per_group", 2}, {"exchange_period", 1}}},
+              {"distributed", {{"retry_s", 30}}}};
+}
+
 TEST_F(GaitRun, LayeredStagesStartFromThePreviousOptimum) {
-  auto stage = [&](const std::string& fitness, int seed) {
-    return json{{"algorithm", "pclpso"},
-                {"objective",
-                 {{"function", "gait"},
-                  {"parameter_space", "configs/walk/parameters.json"},
-                  {"base", "configs/walk/default.json"},
-                  {"fitness", fitness},
-                  {"init_spread", 0.05}}},
-                {"max_evaluations", 4},
-                {"seed", seed},
-                {"swarm", {{"groups", 1}, {"agents_per_group", 2}, {"exchange_period", 1}}},
-                {"distributed", {{"retry_s", 30}}}};
-  };
-  std::ofstream(dir_ / "s1.json") << stage("configs/fitness/f1.json", 1).dump(2);
-  std::ofstream(dir_ / "s2.json") << stage("configs/fitness/f2.json", 2).dump(2);
+  std::ofstream(dir_ / "s1.json") << tiny_stage("configs/fitness/f1.json", 1).dump(2);
+  std::ofstream(dir_ / "s2.json") << tiny_stage("configs/fitness/f2.json", 2).dump(2);
   const json layered = {{"layered",
                          {{{"name", "straight"}, {"config", (dir_ / "s1.json").string()}},
                           {{"name", "turn"}, {"config", (dir_ / "s2.json").string()}, {"base", "previous"}}}}};
@@ -170,21 +172,8 @@ TEST_F(GaitRun, LayeredStagesStartFromThePreviousOptimum) {
 }
 
 TEST_F(GaitRun, LayeredValidationPicksTheCandidateWithFewestFalls) {
-  auto stage = [&](const std::string& fitness, int seed) {
-    return json{{"algorithm", "pclpso"},
-                {"objective",
-                 {{"function", "gait"},
-                  {"parameter_space", "configs/walk/parameters.json"},
-                  {"base", "configs/walk/default.json"},
-                  {"fitness", fitness},
-                  {"init_spread", 0.05}}},
-                {"max_evaluations", 4},
-                {"seed", seed},
-                {"swarm", {{"groups", 1}, {"agents_per_group", 2}, {"exchange_period", 1}}},
-                {"distributed", {{"retry_s", 30}}}};
-  };
-  std::ofstream(dir_ / "s1.json") << stage("configs/fitness/f1.json", 3).dump(2);
-  std::ofstream(dir_ / "s2.json") << stage("configs/fitness/f2.json", 4).dump(2);
+  std::ofstream(dir_ / "s1.json") << tiny_stage("configs/fitness/f1.json", 3).dump(2);
+  std::ofstream(dir_ / "s2.json") << tiny_stage("configs/fitness/f2.json", 4).dump(2);
   const json validate = {{"candidates", 3}, {"trials", 2}, {"protocol", "straight"}};
   json layered = {{"layered",
                    {{{"name", "straight"}, {"config", (dir_ / "s1.json").string()}, {"validate", validate}},
