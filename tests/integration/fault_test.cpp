@@ -582,14 +582,18 @@ TEST(Fault, SwapCutOffFromTheMasterByAFirewallRule) {
     const NetnsPair& ns;
     double total_s = 0;
     int cuts = 0;
-    bool apply(bool reset, std::chrono::milliseconds d, const Cluster& c, std::uint64_t& frozen_lines) {
+    /// Cuts for at least `d`, and on until `until` holds (at most 30 s more).
+    bool apply(bool reset, std::chrono::milliseconds d, const Cluster& cl, std::uint64_t& frozen_lines,
+               const std::function<bool()>& until = [] { return true; }) {
       if (!ns.cut(reset)) return false;
       ++cuts;
+      const auto start = Clock::now();
       std::this_thread::sleep_for(d);  // the fault's duration, not a sync
-      frozen_lines = c.journal_lines();
+      const bool noticed = wait_for(until, 30s);
+      frozen_lines = cl.journal_lines();
       const bool ok = ns.restore();
-      total_s += std::chrono::duration<double>(d).count();
-      return ok;
+      total_s += std::chrono::duration<double>(Clock::now() - start).count();
+      return ok && noticed;
     }
     ~Cut() { ns.restore(); }
   } cut{ns};
@@ -599,14 +603,15 @@ TEST(Fault, SwapCutOffFromTheMasterByAFirewallRule) {
   ASSERT_TRUE(cut.apply(false, 4s, c, lines));
   ASSERT_TRUE(wait_for([&] { return c.journal_lines() > lines + 30; }, 30s)) << "no progress after the cut\n" << c.logs();
   ASSERT_TRUE(wait_for([&] { return c.evaluations() >= 800; }, 60s)) << c.logs();
-  // 2: connections reset for 3 s (the swap reconnects once the link is back).
-  ASSERT_TRUE(cut.apply(true, 3s, c, lines));
+  // 2: connections reset for at least 3 s, and until the swap has seen its connection reset (a reset
+  // needs a segment to answer: the cut lasts until the next exchange); the swap reconnects once the
+  // link is back.
+  const auto reset_seen = [&] { return slurp(c.dir() / "swap.log").find("master connection closed") != std::string::npos; };
+  ASSERT_TRUE(cut.apply(true, 3s, c, lines, reset_seen)) << "the reset cut was not noticed\n" << c.logs();
   ASSERT_TRUE(c.wait_all_exit(120s)) << c.logs();
   expect_consistent_run(c.dir(), 1, kAgents, kBudget, /*has_history=*/false);
-  const std::string swap_log = slurp(c.dir() / "swap.log");
-  EXPECT_NE(swap_log.find("master connection closed"), std::string::npos) << "the reset cut was not noticed";
   std::cout << "[faults] " << cut.cuts << " cuts of the swap's namespace from the master's (" << cut.total_s
-            << " s in total: 4 s DROP, 3 s REJECT tcp-reset)\n";
+            << " s in total: 4 s DROP, then REJECT tcp-reset until the swap saw it)\n";
 }
 
 }  // namespace
