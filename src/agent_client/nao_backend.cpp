@@ -62,6 +62,8 @@ class NaoEpisodeBackend final : public FitnessBackend {
         base_(load_base(config.run.objective.base, table_)),
         backend_(runner_options(config, sim, base_), base_, table_),
         base_file_(config.run.objective.base) {
+    if (const auto& obj = config.run.objective; obj.switch_from_base)
+      switch_ = {{"turn_rate", obj.switch_turn_rate}, {"blend_s", obj.switch_blend_s}};
     const auto& names = walk_engine::optimised_names();
     const std::vector<double> start = walk_engine::to_vector(base_);
     const double spread = config.run.objective.init_spread;
@@ -98,7 +100,10 @@ class NaoEpisodeBackend final : public FitnessBackend {
   nlohmann::json describe(std::span<const double> x) const override {
     if (x.size() != box_.dimension()) return nullptr;
     nlohmann::json units = units_;
-    return {{"units", units}, {"robot_type", base_.robot_type}, {"base", base_file_}};
+    nlohmann::json d = {{"units", units}, {"robot_type", base_.robot_type}, {"base", base_file_}};
+    // The switch this set was trained with (the base is then the straight set).
+    if (!switch_.is_null()) d["switch"] = switch_;
+    return d;
   }
 
  private:
@@ -106,7 +111,8 @@ class NaoEpisodeBackend final : public FitnessBackend {
                                                const walk_engine::WalkParameters& base) {
     auto ro = fitness::make_runner_options(fitness::load_fitness_config(resolve_config_path(config.run.objective.fitness)),
                                            base.robot_type, sim.host, sim.port, sim.monitor_port);
-    if (config.run.objective.switch_from_base) ro.gait_switch = fitness::GaitSwitch{base, 0.15, 0.5};
+    const auto& obj = config.run.objective;
+    if (obj.switch_from_base) ro.gait_switch = fitness::GaitSwitch{base, obj.switch_turn_rate, obj.switch_blend_s};
     return ro;
   }
 
@@ -115,6 +121,7 @@ class NaoEpisodeBackend final : public FitnessBackend {
   fitness::NaoFitnessBackend backend_;
   pso::SearchBox box_, init_;
   std::string base_file_;
+  nlohmann::json switch_;  ///< {turn_rate, blend_s} with switch_from_base, else null
   std::map<std::string, std::string> units_;
 };
 

@@ -12,8 +12,10 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/commands.hpp"
@@ -36,7 +38,8 @@ struct EvalOptions {
   std::string params_file;
   std::string straight_params_file;
   double switch_blend_s = 0.5;
-  double switch_turn_rate = 0.15;
+  double switch_turn_rate = 0.3;
+  bool rate_given = false, blend_given = false;  ///< --switch-turn-rate / --switch-blend given
   std::string table_file;
   std::string fitness_file;
   std::string protocol = "straight";
@@ -100,6 +103,21 @@ void print_table(const fitness::ProtocolParams& p, const std::vector<fitness::Pr
   }
 }
 
+/// describe.switch {turn_rate, blend_s} of a training result, if the file has one.
+std::optional<std::pair<double, double>> read_switch(const std::string& file) {
+  if (file.empty()) return std::nullopt;
+  std::ifstream in(file);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object() || !j.contains("describe") || !j.at("describe").is_object()) return std::nullopt;
+  const auto& d = j.at("describe");
+  if (!d.contains("switch") || !d.at("switch").is_object()) return std::nullopt;
+  const auto& s = d.at("switch");
+  const double rate = s.value("turn_rate", -1.0), blend = s.value("blend_s", -1.0);
+  if (!(rate >= 0.0 && rate <= 10.0 && blend >= 0.0 && blend <= 5.0))
+    throw ConfigError(file + ": describe.switch needs turn_rate in [0, 10] and blend_s in [0, 5]");
+  return std::pair{rate, blend};
+}
+
 int run_eval(const EvalOptions& o) {
   auto log = gaitswarm::logger("eval");
   const auto dir = walk_engine::find_config_dir();
@@ -140,6 +158,12 @@ int run_eval(const EvalOptions& o) {
                         std::to_string(walk.robot_type));
     sw.blend_s = o.switch_blend_s;
     sw.turn_threshold = o.switch_turn_rate;
+    // A training result carries the switch it was trained with (describe.switch): its default.
+    if (const auto d = read_switch(o.params_file)) {
+      if (!o.rate_given) sw.turn_threshold = d->first;
+      if (!o.blend_given) sw.blend_s = d->second;
+    }
+    log->info("switch to the --params set above {:.3f} rad/s, {:.2f} s blend", sw.turn_threshold, sw.blend_s);
     ro.gait_switch = sw;
   }
   fitness::EpisodeRunner runner(ro);
@@ -205,11 +229,13 @@ void add_eval(CLI::App& app, int& exit_code) {
   sub->add_option("--straight-params", o->straight_params_file,
                   "second parameter set, used while walking straight; --params is then used while turning, "
                   "switched while walking (layered learning: stage 1 here, stage 2 in --params)");
-  sub->add_option("--switch-turn-rate", o->switch_turn_rate,
-                  "turn request (rad/s) above which the --params set is used, below half of it the straight set")
+  auto* rate = sub->add_option("--switch-turn-rate", o->switch_turn_rate,
+                  "turn request (rad/s) above which the --params set is used, below half of it the straight set "
+                  "(default: the switch --params was trained with, else this)")
       ->check(CLI::Range(0.0, 10.0))
       ->capture_default_str();
-  sub->add_option("--switch-blend", o->switch_blend_s, "seconds of blending at a parameter-set switch")
+  auto* blend = sub->add_option("--switch-blend", o->switch_blend_s,
+                                "seconds of blending at a parameter-set switch (default as --switch-turn-rate)")
       ->check(CLI::Range(0.0, 5.0))->capture_default_str();
   sub->add_option("--table", o->table_file, "optimised parameters' table (default configs/walk/parameters.json)");
   sub->add_option("--fitness-config", o->fitness_file, "episode/fitness config (default configs/fitness/f1.json)");
@@ -227,7 +253,11 @@ void add_eval(CLI::App& app, int& exit_code) {
   sub->add_option("--monitor-port", o->monitor_port, "monitor/trainer port")->check(CLI::Range(1, 65535))->capture_default_str();
   sub->add_option("--json", o->json_file, "write the summary as JSON");
   sub->add_option("--csv", o->csv_file, "write one line per trial");
-  sub->callback([o, &exit_code] { exit_code = run_eval(*o); });
+  sub->callback([o, rate, blend, &exit_code] {
+    o->rate_given = rate->count() > 0;
+    o->blend_given = blend->count() > 0;
+    exit_code = run_eval(*o);
+  });
 }
 
 }  // namespace gaitswarm::cli

@@ -456,15 +456,18 @@ int run_layered(const TrainArgs& a) {
         throw gaitswarm::ConfigError(where + ": \"base\": \"previous\" needs a gait objective");
       cfg["objective"]["base"] = fs::absolute(result_of(plan.back())).string();
     }
-    agent_client::parse_train_config(cfg, where);  // validate every stage before training any
+    const auto parsed = agent_client::parse_train_config(cfg, where);  // validate every stage before training any
     std::optional<ValidateOptions> validate;
     if (st.contains("validate")) {
       if (!cfg.contains("objective") || cfg.at("objective").value("function", "") != "gait")
         throw gaitswarm::ConfigError(where + ": \"validate\" needs a gait objective");
       validate = parse_validate_options(st.at("validate"), where);
       const auto& obj = cfg.at("objective");
-      if (obj.value("switch_from_base", false) && obj.contains("base"))
+      if (obj.value("switch_from_base", false) && obj.contains("base")) {
         validate->straight_params = fs::path(obj.at("base").get<std::string>());
+        validate->switch_turn_rate = parsed.run.objective.switch_turn_rate;
+        validate->switch_blend_s = parsed.run.objective.switch_blend_s;
+      }
     }
     plan.push_back({name, std::move(cfg), validate});
   }

@@ -132,6 +132,8 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
   if (o.straight_params) {
     fitness::GaitSwitch g;
     g.straight = we::load_walk_parameter_file(*o.straight_params, defaults, table);
+    g.turn_threshold = o.switch_turn_rate;
+    g.blend_s = o.switch_blend_s;
     sw = g;
   }
 

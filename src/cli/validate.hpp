@@ -27,6 +27,8 @@ struct ValidateOptions {
   /// The straight set to switch to while walking straight (stage 2 of layered learning with
   /// "switch_from_base"): the candidates are then the turning set.
   std::optional<std::filesystem::path> straight_params;
+  double switch_turn_rate = 0.3;  ///< the switch of the stage's objective (fitness::GaitSwitch)
+  double switch_blend_s = 0.5;
 };
 
 /// Reads "validate" of a layered stage: {"candidates": N, "trials": N, "protocol":

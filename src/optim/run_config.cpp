@@ -40,6 +40,8 @@ RunConfig read_run_config(ConfigReader& r) {
   o.read("fitness", c.objective.fitness);
   o.read("init_spread", c.objective.init_spread, 0.0, 1.0);
   o.read("switch_from_base", c.objective.switch_from_base);
+  o.read("switch_turn_rate", c.objective.switch_turn_rate, 0.0, 10.0);
+  o.read("switch_blend_s", c.objective.switch_blend_s, 0.0, 5.0);
   if (c.objective.function == "rosenbrock" && c.objective.dimension < 2) {
     o.fail("dimension", "must be >= 2 for rosenbrock");
   }

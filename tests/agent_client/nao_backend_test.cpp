@@ -73,6 +73,20 @@ TEST_F(NaoBackend, DescribeGivesUnitsAndRobotType) {
   EXPECT_EQ(d.at("units").at("turn_per_step"), "rad");
   EXPECT_EQ(d.at("robot_type"), 0);
   EXPECT_TRUE(b->describe(std::vector<double>(3, 0.0)).is_null());  // wrong size: nothing
+  EXPECT_FALSE(d.contains("switch"));  // no switch_from_base: no switch
+}
+
+TEST_F(NaoBackend, DescribeRecordsTheSwitchOfALayeredStage) {
+  TrainConfig c = gait_config(0.1);
+  c.run.objective.switch_from_base = true;
+  c.run.objective.switch_turn_rate = 0.4;
+  c.run.objective.switch_blend_s = 0.3;
+  const auto b = make_backend(c);
+  const auto d = b->describe(*b->start_point());
+  ASSERT_TRUE(d.contains("switch")) << d.dump();
+  EXPECT_DOUBLE_EQ(d.at("switch").at("turn_rate").get<double>(), 0.4);
+  EXPECT_DOUBLE_EQ(d.at("switch").at("blend_s").get<double>(), 0.3);
+  EXPECT_EQ(d.at("base"), "configs/walk/default.json");  // the straight set
 }
 
 TEST_F(NaoBackend, ConfigPathsResolveInTheConfigDirectory) {

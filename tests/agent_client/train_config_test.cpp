@@ -45,5 +45,29 @@ TEST(TrainConfig, GaitObjectiveKeys) {
   EXPECT_THROW(parse_train_config(j, "t"), ConfigError);
 }
 
+TEST(TrainConfig, GaitSwitchKeys) {
+  auto j = base();
+  j["objective"] = {{"function", "gait"}, {"parameter_space", "p.json"}, {"switch_from_base", true}};
+  auto c = parse_train_config(j, "t");
+  EXPECT_TRUE(c.run.objective.switch_from_base);
+  EXPECT_DOUBLE_EQ(c.run.objective.switch_turn_rate, 0.3);  // the defaults
+  EXPECT_DOUBLE_EQ(c.run.objective.switch_blend_s, 0.5);
+  j["objective"]["switch_turn_rate"] = 0.45;
+  j["objective"]["switch_blend_s"] = 0.25;
+  c = parse_train_config(j, "t");
+  EXPECT_DOUBLE_EQ(c.run.objective.switch_turn_rate, 0.45);
+  EXPECT_DOUBLE_EQ(c.run.objective.switch_blend_s, 0.25);
+  for (const auto& [key, bad] : {std::pair{"switch_turn_rate", -0.1}, std::pair{"switch_blend_s", 6.0}}) {
+    auto k = j;
+    k["objective"][key] = bad;
+    try {
+      parse_train_config(k, "t");
+      ADD_FAILURE() << key << " = " << bad << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gaitswarm::agent_client

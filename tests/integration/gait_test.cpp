@@ -121,6 +121,28 @@ TEST_F(GaitRun, TrainsAGaitAndTheResultWalks) {
   EXPECT_GE(w.at("distance_m").get<double>(), 2.0);
 }
 
+TEST_F(GaitRun, EvalOfALayeredPairUsesTheSwitchItWasTrainedWith) {
+  json turn = read(GAITSWARM_SOURCE_DIR "/configs/walk/layered_turn.json");
+  ASSERT_FALSE(turn.is_discarded());
+  turn["describe"]["switch"] = {{"turn_rate", 0.45}, {"blend_s", 0.25}};
+  std::ofstream(dir_ / "turn.json") << turn.dump(2);
+  const std::string pair = "eval --protocol turn --angles 45 --trials 1 --distance 2 --params '" +
+                           (dir_ / "turn.json").string() + "' --straight-params configs/walk/layered_straight.json";
+  ASSERT_EQ(run(pair + " --json '" + (dir_ / "pair.json").string() + "'", "pair.log"), 0) << log("pair.log");
+  EXPECT_NE(log("pair.log").find("above 0.450 rad/s, 0.25 s blend"), std::string::npos) << log("pair.log");
+  const json j = read(dir_ / "pair.json");
+  ASSERT_FALSE(j.is_discarded()) << log("pair.log");
+  EXPECT_EQ(j.at("trials").get<int>(), 1);
+  // the command line overrides what the file says, each option on its own
+  ASSERT_EQ(run(pair + " --switch-turn-rate 0.2", "override.log"), 0) << log("override.log");
+  EXPECT_NE(log("override.log").find("above 0.200 rad/s, 0.25 s blend"), std::string::npos) << log("override.log");
+  // a switch outside its range is a config error (exit 2) naming it
+  turn["describe"]["switch"]["turn_rate"] = -1.0;
+  std::ofstream(dir_ / "turn.json") << turn.dump(2);
+  EXPECT_EQ(run(pair, "bad.log"), 2) << log("bad.log");
+  EXPECT_NE(log("bad.log").find("describe.switch"), std::string::npos) << log("bad.log");
+}
+
 /// A tiny gait training stage (4 evaluations, 1 group of 2 agents) for the layered tests.
 json tiny_stage(const std::string& fitness, int seed) {
   return json{{"algorithm", "pclpso"},

@@ -51,6 +51,10 @@ struct ObjectiveConfig {
   /// with the candidate while turning, switched while walking (fitness::GaitSwitch), so stage 2
   /// optimises the turning set together with the transition from the stage-1 set.
   bool switch_from_base = false;
+  /// gait only, with switch_from_base: turn request (rad/s) above which the candidate (turning)
+  /// set is used, back to the base below half of it; and the blending time of each switch.
+  double switch_turn_rate = 0.3;
+  double switch_blend_s = 0.5;
   bool is_gait() const { return function == "gait"; }
 };
 
