@@ -1,6 +1,7 @@
 // The paper's standard binary-coded GA (Tao et al. 2021, experiments: Np = 40, Pc = 0.7,
 // Pm = 0.05).
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <numeric>
 #include <stdexcept>
@@ -8,6 +9,7 @@
 #include "gaitswarm/common/config.hpp"
 #include "gaitswarm/common/rng.hpp"
 #include "gaitswarm/optim/algorithms.hpp"
+#include "optim/init_box.hpp"
 
 namespace gaitswarm::optim {
 
@@ -26,8 +28,10 @@ using Genome = std::vector<std::uint8_t>;
 
 class BinaryGa final : public Optimizer {
  public:
-  BinaryGa(const GaParams& p, const SearchBox& box, std::uint64_t seed) : p_(p), box_(box), rng_(seed) {
+  BinaryGa(const GaParams& p, const SearchBox& box, const SearchBox& init_box, std::uint64_t seed)
+      : p_(p), box_(box), rng_(seed) {
     box_.validate();
+    check_init_box(box_, init_box, "ga");
     if (p.population < 2 || p.bits_per_variable < 2 || p.bits_per_variable > 30 || p.elites < 0 ||
         p.elites >= p.population || p.crossover < 0 || p.crossover > 1 || p.mutation < 0 ||
         p.mutation > 1) {
@@ -35,9 +39,14 @@ class BinaryGa final : public Optimizer {
     }
     const std::size_t len = box_.dimension() * static_cast<std::size_t>(p.bits_per_variable);
     pop_.resize(static_cast<std::size_t>(p.population));
+    // The first population: uniform points of the initialisation box, each on the nearest level
+    // of the coding (over the whole box, uniform random bits).
     for (Genome& g : pop_) {
       g.resize(len);
-      for (auto& bit : g) bit = static_cast<std::uint8_t>(rng_.below(2));
+      Point x(box_.dimension());
+      for (std::size_t d = 0; d < x.size(); ++d)
+        x[d] = init_box.lower[d] + (init_box.upper[d] - init_box.lower[d]) * rng_.uniform();
+      encode(x, g);
     }
     cost_.assign(pop_.size(), pso::kUnevaluated);
   }
@@ -66,6 +75,16 @@ class BinaryGa final : public Optimizer {
   }
 
  private:
+  void encode(const Point& x, Genome& g) const {
+    const auto bits = static_cast<std::size_t>(p_.bits_per_variable);
+    const double top = static_cast<double>((std::uint64_t{1} << bits) - 1);
+    for (std::size_t d = 0; d < x.size(); ++d) {
+      const double u = std::clamp((x[d] - box_.lower[d]) / box_.range(d), 0.0, 1.0);
+      const auto k = static_cast<std::uint64_t>(std::llround(u * top));
+      for (std::size_t b = 0; b < bits; ++b) g[d * bits + b] = static_cast<std::uint8_t>((k >> (bits - 1 - b)) & 1u);
+    }
+  }
+
   Point decode(const Genome& g) const {
     const auto bits = static_cast<std::size_t>(p_.bits_per_variable);
     const double top = static_cast<double>((std::uint64_t{1} << bits) - 1);
@@ -133,8 +152,9 @@ class BinaryGa final : public Optimizer {
 
 }  // namespace
 
-std::unique_ptr<Optimizer> make_ga(const GaParams& p, const SearchBox& box, std::uint64_t seed) {
-  return std::make_unique<BinaryGa>(p, box, seed);
+std::unique_ptr<Optimizer> make_ga(const GaParams& p, const SearchBox& box, const SearchBox& init_box,
+                                   std::uint64_t seed) {
+  return std::make_unique<BinaryGa>(p, box, init_box, seed);
 }
 
 }  // namespace gaitswarm::optim

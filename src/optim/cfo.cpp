@@ -7,6 +7,7 @@
 
 #include "gaitswarm/common/config.hpp"
 #include "gaitswarm/optim/algorithms.hpp"
+#include "optim/init_box.hpp"
 
 namespace gaitswarm::optim {
 
@@ -25,8 +26,10 @@ namespace {
 
 class Cfo final : public Optimizer {
  public:
-  Cfo(const CfoParams& p, const SearchBox& box, std::int64_t max_evaluations) : p_(p), box_(box) {
+  Cfo(const CfoParams& p, const SearchBox& box, const SearchBox& init_box, std::int64_t max_evaluations)
+      : p_(p), box_(box), init_(init_box) {
     box_.validate();
+    check_init_box(box_, init_, "cfo");
     if (p.probes_per_dimension < 2 || p.gamma_step <= 0 || p.gamma_stop < p.gamma_start) {
       throw std::invalid_argument("cfo: bad params");
     }
@@ -65,12 +68,14 @@ class Cfo final : public Optimizer {
     const double gamma = std::min(p_.gamma_stop, p_.gamma_start + p_.gamma_step * run_);
     const std::size_t n = box_.dimension();
     const auto ppd = static_cast<std::size_t>(p_.probes_per_dimension);
+    // Formato's initial probe distribution, over the initialisation box: for each axis i, ppd
+    // probes evenly along a line parallel to axis i through the point gamma of the box's diagonal.
     r_.assign(probes_, Point(n));
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t k = 0; k < ppd; ++k) {
         Point& x = r_[i * ppd + k];
-        for (std::size_t d = 0; d < n; ++d) x[d] = box_.lower[d] + gamma * box_.range(d);
-        x[i] = box_.lower[i] + box_.range(i) * static_cast<double>(k) / static_cast<double>(ppd - 1);
+        for (std::size_t d = 0; d < n; ++d) x[d] = init_.lower[d] + gamma * (init_.upper[d] - init_.lower[d]);
+        x[i] = init_.lower[i] + (init_.upper[i] - init_.lower[i]) * static_cast<double>(k) / static_cast<double>(ppd - 1);
       }
     }
     a_.assign(probes_, Point(n, 0.0));
@@ -108,7 +113,7 @@ class Cfo final : public Optimizer {
   }
 
   CfoParams p_;
-  SearchBox box_;
+  SearchBox box_, init_;
   std::size_t probes_ = 0;
   int gammas_ = 1;
   int run_ = 0;
@@ -122,9 +127,9 @@ class Cfo final : public Optimizer {
 
 }  // namespace
 
-std::unique_ptr<Optimizer> make_cfo(const CfoParams& p, const SearchBox& box,
+std::unique_ptr<Optimizer> make_cfo(const CfoParams& p, const SearchBox& box, const SearchBox& init_box,
                                     std::int64_t max_evaluations) {
-  return std::make_unique<Cfo>(p, box, max_evaluations);
+  return std::make_unique<Cfo>(p, box, init_box, max_evaluations);
 }
 
 }  // namespace gaitswarm::optim

@@ -106,8 +106,8 @@ std::unique_ptr<Optimizer> make_optimizer(const RunConfig& c, const SearchBox& b
     case Algorithm::pclpso: return make_clpso(swarm_config(c, box, init_box), c.seed, "pclpso");
     case Algorithm::pso: return make_pso(c.pso, box, init_box, c.seed);
     case Algorithm::cmaes: return make_cmaes(c.cmaes, box, init_box, c.seed);
-    case Algorithm::ga: return make_ga(c.ga, box, c.seed);
-    case Algorithm::cfo: return make_cfo(c.cfo, box, c.max_evaluations);
+    case Algorithm::ga: return make_ga(c.ga, box, init_box, c.seed);
+    case Algorithm::cfo: return make_cfo(c.cfo, box, init_box, c.max_evaluations);
   }
   throw std::invalid_argument("make_optimizer: bad algorithm");
 }

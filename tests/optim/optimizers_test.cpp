@@ -93,14 +93,51 @@ TEST(Factories, RejectBadParameters) {
   const auto box = pso::SearchBox::uniform(3, -1, 1);
   GaParams g;
   g.elites = 40;
-  EXPECT_THROW(make_ga(g, box, 1), std::invalid_argument);
+  EXPECT_THROW(make_ga(g, box, box, 1), std::invalid_argument);
   CfoParams c;
   c.gamma_step = 0.0;
-  EXPECT_THROW(make_cfo(c, box, 1000), std::invalid_argument);
+  EXPECT_THROW(make_cfo(c, box, box, 1000), std::invalid_argument);
+  // an initialisation box outside the search box, or of another dimension
+  const auto wide = pso::SearchBox::uniform(3, -2, 1), flat = pso::SearchBox::uniform(2, -1, 1);
+  EXPECT_THROW(make_ga(GaParams{}, box, wide, 1), std::invalid_argument);
+  EXPECT_THROW(make_cfo(CfoParams{}, box, flat, 1000), std::invalid_argument);
   PsoParams p;
   p.swarm_size = 0;
   EXPECT_THROW(make_pso(p, box, box, 1), std::invalid_argument);
   EXPECT_THROW(make_cmaes(CmaesParams{}, pso::SearchBox{{1.0}, {0.0}}, box, 1), std::invalid_argument);
+}
+
+TEST(Factories, GaAndCfoStartInTheInitialisationBox) {
+  const auto box = pso::SearchBox::uniform(4, -10, 10);
+  const pso::SearchBox init{{1, 2, -3, 0}, {2, 4, -1, 0.5}};
+  auto inside = [&](const Point& x) {
+    for (std::size_t d = 0; d < x.size(); ++d)
+      if (x[d] < init.lower[d] - 1e-4 || x[d] > init.upper[d] + 1e-4) return false;  // GA: coding levels
+    return true;
+  };
+  const auto ga = make_ga(GaParams{}, box, init, 7);
+  const auto first = ga->ask();
+  ASSERT_EQ(first.size(), 40u);
+  double spread = 0;
+  for (const Point& x : first) {
+    EXPECT_TRUE(inside(x));
+    spread = std::max(spread, std::abs(x[1] - first[0][1]));
+  }
+  EXPECT_GT(spread, 0.5);  // spread over the init box, not one point
+  CfoParams cp;
+  cp.probes_per_dimension = 3;
+  const auto cfo = make_cfo(cp, box, init, 1000);
+  const auto probes = cfo->ask();
+  ASSERT_EQ(probes.size(), 12u);
+  for (const Point& x : probes) EXPECT_TRUE(inside(x));
+  // gamma 0: each axis's probes run along the init box's edge from its lower corner
+  EXPECT_DOUBLE_EQ(probes[0][0], 1.0);
+  EXPECT_DOUBLE_EQ(probes[2][0], 2.0);
+  EXPECT_DOUBLE_EQ(probes[2][1], 2.0);
+  // with the whole box as init box, CFO's lines span the whole box (Formato's distribution)
+  const auto whole = make_cfo(cp, box, box, 1000)->ask();
+  EXPECT_DOUBLE_EQ(whole[2][0], 10.0);
+  EXPECT_DOUBLE_EQ(whole[0][0], -10.0);
 }
 
 }  // namespace

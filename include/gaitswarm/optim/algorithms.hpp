@@ -64,13 +64,16 @@ struct CfoParams {
 };
 
 /// `max_evaluations` sets the iteration schedules (GA generations, CFO steps per gamma).
+/// Every optimiser searches `box` and starts in `init_box` (inside `box`): PSO's and GA's first
+/// points uniform in it, CMA-ES's first mean uniform in it, CFO's initial probe lines across it.
 /// All throw std::invalid_argument on a bad box or bad parameters.
 std::unique_ptr<Optimizer> make_pso(const PsoParams& p, const SearchBox& box,
                                     const SearchBox& init_box, std::uint64_t seed);
 std::unique_ptr<Optimizer> make_cmaes(const CmaesParams& p, const SearchBox& box,
                                       const SearchBox& init_box, std::uint64_t seed);
-std::unique_ptr<Optimizer> make_ga(const GaParams& p, const SearchBox& box, std::uint64_t seed);
-std::unique_ptr<Optimizer> make_cfo(const CfoParams& p, const SearchBox& box,
+std::unique_ptr<Optimizer> make_ga(const GaParams& p, const SearchBox& box, const SearchBox& init_box,
+                                   std::uint64_t seed);
+std::unique_ptr<Optimizer> make_cfo(const CfoParams& p, const SearchBox& box, const SearchBox& init_box,
                                     std::int64_t max_evaluations);
 
 }  // namespace gaitswarm::optim
