@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <thread>
 #include <utility>  // before Asio: Boost 1.74 awaitable.hpp uses std::exchange without it
 
@@ -310,8 +311,9 @@ int run_train(const TrainArgs& a) {
   bool stopping = false, master_ok = false, sims_stopping = false;
   std::optional<Clock::time_point> stop_at;
   auto last_print = Clock::now() - std::chrono::seconds(10);
-  double last_evals = 0;
-  auto last_evals_at = Clock::now();
+  // Rate over everything this process has seen (progress.json moves at exchanges only, so a
+  // short window swings between 0 and bursts): first reading, then the latest.
+  std::optional<std::pair<double, Clock::time_point>> first_evals;
   double rate = 0;
   while (true) {
     if (g_signal && !stopping) {
@@ -367,12 +369,11 @@ int run_train(const TrainArgs& a) {
         const auto p = nlohmann::json::parse(agent_client::read_file(dir / "progress.json"));
         const double evals = p.at("evaluations").get<double>();
         const double budget = p.at("max_evaluations").get<double>();
-        const double dt = std::chrono::duration<double>(Clock::now() - last_evals_at).count();
-        if (dt > 0 && evals > last_evals) rate = (evals - last_evals) / dt;
-        last_evals = evals;
-        last_evals_at = Clock::now();
+        if (!first_evals) first_evals = {evals, Clock::now()};
+        const double dt = std::chrono::duration<double>(Clock::now() - first_evals->second).count();
+        if (dt > 1.0 && evals > first_evals->first) rate = (evals - first_evals->first) / dt;
         char line[256];
-        std::snprintf(line, sizeof line, "evaluations %.0f/%.0f  best cost %s  %.0f eval/s  ETA %s", evals, budget,
+        std::snprintf(line, sizeof line, "evaluations %.0f/%.0f  best cost %s  %.1f eval/s  ETA %s", evals, budget,
                       p.at("best_cost").is_null() ? "-" : std::to_string(p.at("best_cost").get<double>()).c_str(), rate,
                       rate > 0 ? fmt_duration((budget - evals) / rate).c_str() : "?");
         if (live) {
@@ -467,6 +468,8 @@ int run_layered(const TrainArgs& a) {
         validate->straight_params = fs::path(obj.at("base").get<std::string>());
         validate->switch_turn_rate = parsed.run.objective.switch_turn_rate;
         validate->switch_blend_s = parsed.run.objective.switch_blend_s;
+      } else if (validate->include_base) {
+        throw gaitswarm::ConfigError(where + ": validate.include_base needs \"switch_from_base\" and a \"base\"");
       }
     }
     plan.push_back({name, std::move(cfg), validate});
@@ -521,9 +524,10 @@ int run_layered(const TrainArgs& a) {
       }
       const auto v = nlohmann::json::parse(agent_client::read_file(vfile));
       const auto& val = v.at("validation");
-      const auto& row = val.at("candidates").at(val.at("chosen_rank").get<std::size_t>());
+      const auto& row = val.at("candidates").at(val.value("chosen_index", val.at("chosen_rank").get<int>()));
       entry["validated"] = vfile.string();
       entry["validation"] = {{"protocol", val.at("protocol")}, {"chosen_rank", val.at("chosen_rank")},
+                             {"chosen_base", val.value("chosen_base", false)},
                              {"trials", row.at("trials")}, {"falls", row.at("falls")},
                              {"mean_speed_mps", row.at("mean_speed_mps")}};
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <numbers>
@@ -37,6 +38,7 @@ ValidateOptions parse_validate_options(const nlohmann::json& j, const std::strin
   r.read("protocol", protocol, {"straight", "turn"});
   o.protocol = protocol == "turn" ? fitness::Protocol::Turn : fitness::Protocol::Straight;
   r.read("physics", o.physics, {"fast", "exact"});
+  r.read("include_base", o.include_base);
   r.finish();
   return o;
 }
@@ -51,6 +53,7 @@ struct Candidate {
   std::vector<fitness::TrialRecord> records;
   int falls = 0, errors = 0, finished = 0;
   double speed = 0;
+  bool is_base = false;       ///< the straight set, used for turning too
 };
 
 /// The best `n` distinct parameter vectors of history.csv, best training fitness first.
@@ -135,6 +138,16 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
     g.turn_threshold = o.switch_turn_rate;
     g.blend_s = o.switch_blend_s;
     sw = g;
+    if (o.include_base) {
+      Candidate c;
+      c.rank = -1;
+      c.is_base = true;
+      c.fitness = c.cost = std::numeric_limits<double>::quiet_NaN();  // not a row of this stage
+      c.walk = g.straight;
+      const std::vector<double> x = we::to_vector(g.straight);
+      for (std::size_t i = 0; i < x.size(); ++i) c.parameters[we::optimised_names()[i]] = x[i];
+      cands.push_back(std::move(c));
+    }
   }
 
   fitness::ProtocolParams pp;
@@ -218,11 +231,18 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
     }
     c.finished = finished;
     c.speed = finished > 0 ? speed_sum / finished : 0.0;
-    table_json.push_back({{"rank", c.rank}, {"training_fitness", c.fitness}, {"falls", c.falls}, {"errors", c.errors},
+    nlohmann::json row = {{"rank", c.rank}, {"training_fitness", c.fitness}, {"falls", c.falls}, {"errors", c.errors},
                           {"finished", c.finished}, {"trials", static_cast<int>(c.records.size())},
-                          {"mean_speed_mps", c.speed}, {"parameters", c.parameters}});
-    log->info("validation: candidate {} (training fitness {:.3f}): {} falls, {} errors, {:.3f} m/s", c.rank, c.fitness,
-              c.falls, c.errors, c.speed);
+                          {"mean_speed_mps", c.speed}, {"parameters", c.parameters}};
+    if (c.is_base) {
+      row["training_fitness"] = nullptr;
+      row["base"] = true;
+      log->info("validation: the straight set for turning too: {} falls, {} errors, {:.3f} m/s", c.falls, c.errors, c.speed);
+    } else {
+      log->info("validation: candidate {} (training fitness {:.3f}): {} falls, {} errors, {:.3f} m/s", c.rank, c.fitness,
+                c.falls, c.errors, c.speed);
+    }
+    table_json.push_back(std::move(row));
   }
   // Fewest falls, then fewest errors, then the fastest; ties keep the training order.
   const auto chosen = std::min_element(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) {
@@ -232,18 +252,24 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
   });
   nlohmann::json out = best;
   out["parameters"] = chosen->parameters;
-  out["fitness"] = chosen->fitness;
-  out["cost"] = chosen->cost;
+  out["fitness"] = chosen->is_base ? nlohmann::json(nullptr) : nlohmann::json(chosen->fitness);
+  out["cost"] = chosen->is_base ? nlohmann::json(nullptr) : nlohmann::json(chosen->cost);
   out["validation"] = {{"protocol", o.protocol == fitness::Protocol::Straight ? "straight" : "turn"},
                        {"trials_per_candidate", chosen->records.size()},
                        {"physics", o.physics},
                        {"seed", o.seed},
                        {"chosen_rank", chosen->rank},
+                       {"chosen_index", static_cast<int>(chosen - cands.begin())},
+                       {"chosen_base", chosen->is_base},
                        {"candidates", table_json}};
   const fs::path file = stage_dir / "validated.json";
   agent_client::atomic_write_file(file, out.dump(2) + "\n");
-  log->info("validation: chose candidate {} ({} falls in {} trials, {:.3f} m/s): {}", chosen->rank, chosen->falls,
-            chosen->records.size(), chosen->speed, file.string());
+  if (chosen->is_base)
+    log->info("validation: no turning candidate beats the straight set: kept it for turning too ({} falls in {} trials, "
+              "{:.3f} m/s): {}", chosen->falls, chosen->records.size(), chosen->speed, file.string());
+  else
+    log->info("validation: chose candidate {} ({} falls in {} trials, {:.3f} m/s): {}", chosen->rank, chosen->falls,
+              chosen->records.size(), chosen->speed, file.string());
   return file;
 }
 

@@ -27,12 +27,15 @@ struct ValidateOptions {
   /// The straight set to switch to while walking straight (stage 2 of layered learning with
   /// "switch_from_base"): the candidates are then the turning set.
   std::optional<std::filesystem::path> straight_params;
+  /// With straight_params: the straight set is a candidate for turning too (the table's last row,
+  /// rank -1), so the stage's result never turns worse than its base.
+  bool include_base = false;
   double switch_turn_rate = 0.3;  ///< the switch of the stage's objective (fitness::GaitSwitch)
   double switch_blend_s = 0.5;
 };
 
 /// Reads "validate" of a layered stage: {"candidates": N, "trials": N, "protocol":
-/// "straight"|"turn", "workers": N, "seed": N}. Throws ConfigError naming `where` and the key.
+/// "straight"|"turn", "workers": N, "seed": N, "include_base": bool}. Throws ConfigError naming `where` and the key.
 ValidateOptions parse_validate_options(const nlohmann::json& j, const std::string& where);
 
 /// Validates the finished stage in `stage_dir` (best.json and history.csv must exist) and writes

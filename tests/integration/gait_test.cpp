@@ -242,4 +242,53 @@ TEST_F(GaitRun, LayeredValidationPicksTheCandidateWithFewestFalls) {
   EXPECT_EQ(read(runp / "straight" / "validated.json"), before);
 }
 
+TEST_F(GaitRun, LayeredTurnValidationKeepsTheStraightSetUnlessATurningSetBeatsIt) {
+  std::ofstream(dir_ / "s1.json") << tiny_stage("configs/fitness/f1.json", 5).dump(2);
+  json s2 = tiny_stage("configs/fitness/f2.json", 6);
+  s2["objective"]["switch_from_base"] = true;
+  s2["objective"]["switch_turn_rate"] = 0.35;
+  std::ofstream(dir_ / "s2.json") << s2.dump(2);
+  const json validate = {{"candidates", 2}, {"trials", 1}, {"protocol", "turn"}, {"include_base", true}};
+  json layered = {{"layered",
+                   {{{"name", "straight"}, {"config", (dir_ / "s1.json").string()}},
+                    {{"name", "turn"}, {"config", (dir_ / "s2.json").string()}, {"base", "previous"}, {"validate", validate}}}}};
+  // include_base needs a stage that switches from its base
+  json bad = layered;
+  bad["layered"][1]["config"] = (dir_ / "s1.json").string();
+  std::ofstream(dir_ / "bad.json") << bad.dump(2);
+  EXPECT_EQ(run("train '" + (dir_ / "bad.json").string() + "' --out '" + (dir_ / "badrun").string() + "'", "bad.log"), 2);
+  EXPECT_NE(log("bad.log").find("include_base"), std::string::npos) << log("bad.log");
+
+  std::ofstream(dir_ / "layered.json") << layered.dump(2);
+  const fs::path runp = dir_ / "run";
+  ASSERT_EQ(run("train '" + (dir_ / "layered.json").string() + "' --out '" + runp.string() + "'", "train.log"), 0)
+      << log("train.log");
+  const json straight = read(runp / "straight" / "best.json");
+  const json v = read(runp / "turn" / "validated.json");
+  const auto& val = v.at("validation");
+  const auto& cands = val.at("candidates");
+  ASSERT_GE(cands.size(), 2u) << val.dump(2);
+  // the last row is the straight set (rank -1), with stage 1's parameters
+  const auto& base = cands.back();
+  EXPECT_EQ(base.at("rank").get<int>(), -1);
+  EXPECT_TRUE(base.value("base", false));
+  EXPECT_TRUE(base.at("training_fitness").is_null());
+  for (const auto& [name, value] : straight.at("parameters").items())
+    EXPECT_NEAR(base.at("parameters").at(name).get<double>(), value.get<double>(), 1e-12) << name;
+  for (const auto& c : cands) EXPECT_EQ(c.at("trials").get<int>(), 4);  // one per angle
+  // the chosen row: fewest falls, then errors, then the fastest
+  const auto& chosen = cands.at(val.at("chosen_index").get<std::size_t>());
+  for (const auto& c : cands) {
+    EXPECT_LE(chosen.at("falls").get<int>(), c.at("falls").get<int>());
+    if (c.at("falls") == chosen.at("falls") && c.at("errors") == chosen.at("errors")) {
+      EXPECT_GE(chosen.at("mean_speed_mps").get<double>(), c.at("mean_speed_mps").get<double>());
+    }
+  }
+  EXPECT_EQ(val.at("chosen_base").get<bool>(), chosen.value("base", false));
+  EXPECT_EQ(v.at("parameters"), chosen.at("parameters"));
+  EXPECT_EQ(v.at("describe").at("switch").at("turn_rate").get<double>(), 0.35);
+  const json summary = read(runp / "layered.json");
+  EXPECT_EQ(summary.at("stages")[1].at("validation").at("chosen_base"), val.at("chosen_base"));
+}
+
 }  // namespace
