@@ -252,6 +252,11 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
   });
   nlohmann::json out = best;
   out["parameters"] = chosen->parameters;
+  if (out.contains("position")) {  // best.json's vector, in the order of the names: the chosen one's
+    nlohmann::json pos = nlohmann::json::array();
+    for (const auto& name : we::optimised_names()) pos.push_back(chosen->parameters.at(name));
+    out["position"] = std::move(pos);
+  }
   out["fitness"] = chosen->is_base ? nlohmann::json(nullptr) : nlohmann::json(chosen->fitness);
   out["cost"] = chosen->is_base ? nlohmann::json(nullptr) : nlohmann::json(chosen->cost);
   out["validation"] = {{"protocol", o.protocol == fitness::Protocol::Straight ? "straight" : "turn"},

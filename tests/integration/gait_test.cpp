@@ -286,6 +286,9 @@ TEST_F(GaitRun, LayeredTurnValidationKeepsTheStraightSetUnlessATurningSetBeatsIt
   }
   EXPECT_EQ(val.at("chosen_base").get<bool>(), chosen.value("base", false));
   EXPECT_EQ(v.at("parameters"), chosen.at("parameters"));
+  ASSERT_EQ(v.at("position").size(), 13u);  // the chosen vector, not best.json's
+  for (const auto& [name, value] : chosen.at("parameters").items())
+    EXPECT_NE(std::find(v.at("position").begin(), v.at("position").end(), value), v.at("position").end()) << name;
   EXPECT_EQ(v.at("describe").at("switch").at("turn_rate").get<double>(), 0.35);
   const json summary = read(runp / "layered.json");
   EXPECT_EQ(summary.at("stages")[1].at("validation").at("chosen_base"), val.at("chosen_base"));
