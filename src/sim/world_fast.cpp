@@ -79,8 +79,8 @@ struct Work {
   std::vector<Vec6> s;    // hinge motion subspace at o (index = body)
   std::vector<Vec6> vel;  // spatial velocity at o
   std::vector<double> angle;
-  VectorXd qd, qd_free, tau;
-  MatrixXd h_mat, h_inv;
+  VectorXd qd, tau;
+  MatrixXd h_mat;
   Eigen::LLT<MatrixXd> llt;
   std::vector<Mat6> isp, ic;
   std::vector<Vec6> acc, force;
@@ -210,8 +210,6 @@ void prepare(Work& w, const FastParams& prm) {
     w.h_mat.block<6, 1>(0, di) = f;
     w.h_mat.block<1, 6>(di, 0) = f.transpose();
   }
-  w.llt.compute(w.h_mat);
-  w.h_inv = w.llt.solve(MatrixXd::Identity(w.dof, w.dof));
   w.tau = -bias;  // fudge-factor torques are added while the hinge rows are made
 }
 
@@ -376,19 +374,14 @@ void step_island(Island& isl, const FastParams& prm, double world_cfm, double wo
   rows.reset(m, cols);
   for (Work* w : isl.works) hinge_rows(*w, rows, prm, world_cfm, false);
 
-  VectorXd qd(cols);
-  for (Work* w : isl.works) {
-    w->qd_free = w->qd + h * (w->h_inv * w->tau);
-    qd.segment(w->offset, w->dof) = w->qd_free;
-  }
   struct ContactRows {
     FastContact* c;
     int first;
     int count;
     Vector3d dir[3];
   };
-  std::vector<ContactRows> crow;
-  crow.reserve(isl.contacts.size());
+  thread_local std::vector<ContactRows> crow;
+  crow.clear();
   for (FastContact* fc : isl.contacts) {
     const dSurfaceParameters& s = fc->surface;
     const Vector3d n = v3(fc->geom.normal);
@@ -443,11 +436,29 @@ void step_island(Island& isl, const FastParams& prm, double world_cfm, double wo
     crow.push_back(cr);
   }
 
-  VectorXd lambda;
-  if (m > 0) {
+  thread_local VectorXd lambda, qd, p;
+  thread_local MatrixXd hm;
+  qd.resize(cols);
+  const bool soft = m > 0 && (rows.cfm.head(m).array() > 0.0).all();
+  if (soft) {
+    // Every row is soft: the LCP in velocity space, one cols x cols solve per pivot.
+    hm.setZero(cols, cols);
+    p.resize(cols);
+    for (Work* w : isl.works) {
+      hm.block(w->offset, w->offset, w->dof, w->dof) = w->h_mat;
+      p.segment(w->offset, w->dof).noalias() = w->h_mat * w->qd + h * w->tau;
+    }
+    solve_velocity_lcp(hm, p, rows.j, rows.c, rows.cfm, rows.lo, rows.hi, h, qd, lambda);
+  } else {
+    for (Work* w : isl.works) {
+      w->llt.compute(w->h_mat);
+      qd.segment(w->offset, w->dof) = w->qd + h * w->llt.solve(w->tau);
+    }
+  }
+  if (m > 0 && !soft) {
     MatrixXd y(cols, m);
     for (Work* w : isl.works)
-      y.middleRows(w->offset, w->dof).noalias() = w->h_inv * rows.j.middleCols(w->offset, w->dof).transpose();
+      y.middleRows(w->offset, w->dof) = w->llt.solve(rows.j.middleCols(w->offset, w->dof).transpose());
     MatrixXd a(m, m);
     for (int r = 0; r < m; ++r) {
       const int col = rows.unit_col[static_cast<std::size_t>(r)];
@@ -539,7 +550,6 @@ void build_fast_tree(FastTree& tree, const std::vector<dBodyID>& bodies, const s
 void fast_step(const FastParams& prm, const std::vector<FastTree*>& trees, std::vector<FastContact>& contacts) {
   const std::size_t nt = trees.size();
   if (t_works.size() < nt) t_works.resize(nt);
-  std::vector<int> index_of(nt);
   std::vector<char> touched(nt, 0);
   auto tree_index = [&](const FastBodyRef* r) -> int {
     if (r == nullptr) return -1;

@@ -14,4 +14,19 @@ namespace gaitswarm::sim::detail {
 int solve_box_lcp(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& lo,
                   const Eigen::VectorXd& hi, Eigen::VectorXd& x);
 
+/// The same LCP posed in velocity space, for rows that all have CFM > 0. With the joint-space
+/// mass matrix H (n x n, SPD), p = H v_free (v_free: the velocity without constraint forces), rows
+/// J (m x n) with right-hand sides c, CFM cfm and bounds lo, hi, and the step h, it finds the
+/// new velocity v and the row forces x with
+///   H v = p + h J^T x,   w = (J v - c) / h + (cfm / h) x,   box complementarity on (x, w).
+/// That is solve_box_lcp's problem for A = J H^-1 J^T + cfm/h and b = (c - J v_free)/h (a free row
+/// has w = 0, so x = (c - J v) / cfm, and H v = p + h J^T x is then the n x n SPD system
+/// (H + h J^T diag(1/cfm) J) v = p + h J^T diag(1/cfm) c + h J_clamped^T x_clamped). Each pivot
+/// therefore factors an n x n matrix (28 for a NAO) instead of an m x m one (m ~ 46 rows standing),
+/// no H^-1 is formed, and a row costs only its nonzero columns (a hinge row has one). Returns the
+/// iterations used, or -1 at the iteration limit (v, x from the last, clamped iterate).
+int solve_velocity_lcp(const Eigen::MatrixXd& hm, const Eigen::VectorXd& p, const Eigen::MatrixXd& j,
+                       const Eigen::VectorXd& c, const Eigen::VectorXd& cfm, const Eigen::VectorXd& lo,
+                       const Eigen::VectorXd& hi, double h, Eigen::VectorXd& v, Eigen::VectorXd& x);
+
 }  // namespace gaitswarm::sim::detail

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <cmath>
 #include <numbers>
@@ -369,6 +370,59 @@ TEST(WorldFastLcp, SolvesRandomBoxProblems) {
       }
     }
   }
+}
+
+// The velocity-space solver is the box LCP of A = J H^-1 J^T + cfm/h, b = (c - J v_free)/h with
+// H v_free = p: on random problems (sparse rows as a robot's hinge and contact rows, some bounded)
+// both give the same forces, and the velocity is v = v_free + h H^-1 J^T x.
+TEST(WorldFastLcp, VelocitySpaceSolverMatchesTheBoxLcp) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n01;
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const double h = 0.02;
+  int bounded_active = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 8 + trial % 24;
+    const int m = 4 + trial % 40;
+    Eigen::MatrixXd g(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < n; ++k) g(i, k) = n01(rng);
+    const Eigen::MatrixXd hm = g * g.transpose() + 0.05 * Eigen::MatrixXd::Identity(n, n);
+    Eigen::MatrixXd jm = Eigen::MatrixXd::Zero(m, n);
+    Eigen::VectorXd c(m), cfm(m), lo(m), hi(m), p(n);
+    for (int k = 0; k < n; ++k) p[k] = n01(rng);
+    for (int i = 0; i < m; ++i) {
+      if (i % 2 == 0) {
+        jm(i, i % n) = 1.0;  // a hinge row
+      } else {
+        for (int k = 0; k < n; ++k)
+          if (u01(rng) < 0.4) jm(i, k) = n01(rng);  // a contact row
+      }
+      c[i] = n01(rng);
+      cfm[i] = std::pow(10.0, -5.0 + 3.0 * u01(rng));
+      const int kind = i % 3;
+      lo[i] = kind == 0 ? 0.0 : (kind == 1 ? -0.5 : -1e300);
+      hi[i] = kind == 0 ? 1e300 : (kind == 1 ? 0.5 : 1e300);
+    }
+    Eigen::VectorXd v, x;
+    ASSERT_GT(detail::solve_velocity_lcp(hm, p, jm, c, cfm, lo, hi, h, v, x), 0);
+    const Eigen::LLT<Eigen::MatrixXd> llt(hm);
+    const Eigen::VectorXd v_free = llt.solve(p);
+    Eigen::MatrixXd a = jm * llt.solve(jm.transpose());
+    a.diagonal() += cfm / h;
+    const Eigen::VectorXd b = (c - jm * v_free) / h;
+    Eigen::VectorXd x_ref;
+    ASSERT_GT(detail::solve_box_lcp(a, b, lo, hi, x_ref), 0);
+    const double scale = 1.0 + x_ref.cwiseAbs().maxCoeff();
+    for (int i = 0; i < m; ++i) {
+      EXPECT_NEAR(x[i], x_ref[i], 1e-6 * scale) << "trial " << trial << " row " << i;
+      if (lo[i] > -1e299 && std::abs(x_ref[i] - lo[i]) < 1e-12) ++bounded_active;
+      if (hi[i] < 1e299 && std::abs(x_ref[i] - hi[i]) < 1e-12) ++bounded_active;
+    }
+    const Eigen::VectorXd v_ref = v_free + h * llt.solve(jm.transpose() * x_ref);
+    EXPECT_LT((v - v_ref).cwiseAbs().maxCoeff(), 1e-6 * (1.0 + v_ref.cwiseAbs().maxCoeff())) << "trial " << trial;
+  }
+  EXPECT_GT(bounded_active, 20);  // the problems exercise the pivoting, not only free rows
 }
 
 }  // namespace
