@@ -282,7 +282,9 @@ long Server::run() {
         const auto now = Clock::now();
         if (next_tick < now) next_tick = now;  // behind: drop the missed time
       }
-      s.io.poll();
+      // Sync mode: no agent can be ready again before it has read this cycle's frame, so the
+      // next event is waited for below; a free-running server polls between cycles.
+      if (s.sim.ready()) s.io.poll();
       continue;
     }
     // Ready but early (real time): wait for the tick or any event. Not ready (no agent yet, or a

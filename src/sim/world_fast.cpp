@@ -253,9 +253,11 @@ struct Rows {
   MatrixXd j;
   VectorXd c, cfm, lo, hi;
   std::vector<int> unit_col;  // column of a row that is a unit vector (hinge rows), else -1
+  RowPattern pattern;         // nonzero columns per hinge row / per contact's rows
   int m = 0;
   void reset(int rows, int cols) {
     j.setZero(rows, cols);
+    pattern.clear();
     unit_col.assign(static_cast<std::size_t>(rows), -1);
     c.setZero(rows);
     cfm.setZero(rows);
@@ -300,6 +302,8 @@ int hinge_rows(Work& w, Rows& rows, const FastParams& prm, double world_cfm, boo
     const int col = w.offset + hinge_dof(i);
     rows.j(r, col) = 1.0;
     rows.unit_col[static_cast<std::size_t>(r)] = col;
+    rows.pattern.cols.push_back(col);
+    rows.pattern.close_group(1);
     rows.cfm[r] = world_cfm;
     if (limit != 0 && hg.lo == hg.hi) powered = false;
     const double vel = dJointGetHingeParam(hg.joint, dParamVel);
@@ -400,6 +404,18 @@ void step_island(Island& isl, const FastParams& prm, double world_cfm, double wo
       if (r2 != nullptr && w->tree == r2->tree) w2 = w;
     }
     ContactRows cr{fc, rows.m, 1 + friction_rows(s), {n, t1, t2}};
+    // The contact's rows touch the root coordinates and the hinges up the chain of each body.
+    auto add_chain = [&](const Work* w, int body) {
+      std::vector<int>& pc = rows.pattern.cols;
+      const auto first = static_cast<std::ptrdiff_t>(rows.pattern.col_begin.back());
+      auto add = [&](int col) {
+        if (std::find(pc.begin() + first, pc.end(), col) == pc.end()) pc.push_back(col);
+      };
+      for (int k = 0; k < 6; ++k) add(w->offset + k);
+      for (int i = body; i >= 1; i = w->tree->parent[static_cast<std::size_t>(i)]) add(w->offset + hinge_dof(i));
+    };
+    if (w1 != nullptr) add_chain(w1, r1->index);
+    if (w2 != nullptr) add_chain(w2, r2->index);
     const double mu2 = (s.mode & dContactMu2) != 0 ? s.mu2 : s.mu;
     Vector3d dirs[3] = {n, t1, t2};
     int k = 0;
@@ -433,6 +449,7 @@ void step_island(Island& isl, const FastParams& prm, double world_cfm, double wo
         rows.hi[r] = mu;
       }
     }
+    rows.pattern.close_group(k);
     crow.push_back(cr);
   }
 
@@ -448,7 +465,7 @@ void step_island(Island& isl, const FastParams& prm, double world_cfm, double wo
       hm.block(w->offset, w->offset, w->dof, w->dof) = w->h_mat;
       p.segment(w->offset, w->dof).noalias() = w->h_mat * w->qd + h * w->tau;
     }
-    solve_velocity_lcp(hm, p, rows.j, rows.c, rows.cfm, rows.lo, rows.hi, h, qd, lambda);
+    solve_velocity_lcp(hm, p, rows.j, rows.pattern, rows.c, rows.cfm, rows.lo, rows.hi, h, qd, lambda);
   } else {
     for (Work* w : isl.works) {
       w->llt.compute(w->h_mat);

@@ -1,6 +1,7 @@
 #include "sim/world_fast_lcp.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -103,77 +104,92 @@ int solve_box_lcp(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eige
   return -1;
 }
 
-int solve_velocity_lcp(const Eigen::MatrixXd& hm, const Eigen::VectorXd& p, const Eigen::MatrixXd& j,
-                       const Eigen::VectorXd& c, const Eigen::VectorXd& cfm, const Eigen::VectorXd& lo,
-                       const Eigen::VectorXd& hi, double h, Eigen::VectorXd& v, Eigen::VectorXd& x) {
-  const int m = static_cast<int>(c.size());
-  const int n = static_cast<int>(p.size());
-  x.setZero(m);
-  // Nonzero columns of every row (contact rows touch the root and one chain, hinge rows one column).
-  thread_local std::vector<int> nz;
-  thread_local std::vector<int> nz_begin;
-  nz.clear();
-  nz_begin.assign(static_cast<std::size_t>(m) + 1, 0);
-  for (int i = 0; i < m; ++i) {
-    for (int k = 0; k < n; ++k)
-      if (j(i, k) != 0.0) nz.push_back(k);
-    nz_begin[static_cast<std::size_t>(i) + 1] = static_cast<int>(nz.size());
+void RowPattern::close_group(int rows) {
+  std::sort(cols.begin() + col_begin.back(), cols.end());
+  col_begin.push_back(static_cast<int>(cols.size()));
+  row_begin.push_back(row_begin.back() + rows);
+}
+
+RowPattern RowPattern::of(const Eigen::MatrixXd& j) {
+  RowPattern pat;
+  for (int i = 0; i < j.rows(); ++i) {
+    for (int k = 0; k < j.cols(); ++k)
+      if (j(i, k) != 0.0) pat.cols.push_back(k);
+    pat.close_group(1);
   }
-  auto row_dot = [&](int i, const Eigen::VectorXd& y) {
-    double s = 0;
-    for (int q = nz_begin[static_cast<std::size_t>(i)]; q < nz_begin[static_cast<std::size_t>(i) + 1]; ++q)
-      s += j(i, nz[static_cast<std::size_t>(q)]) * y[nz[static_cast<std::size_t>(q)]];
-    return s;
+  return pat;
+}
+
+int solve_velocity_lcp(const Eigen::MatrixXd& hm, const Eigen::VectorXd& p, const Eigen::MatrixXd& j,
+                       const RowPattern& pattern, const Eigen::VectorXd& c, const Eigen::VectorXd& cfm,
+                       const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, double h, Eigen::VectorXd& v,
+                       Eigen::VectorXd& x) {
+  const int m = static_cast<int>(c.size());
+  x.setZero(m);
+  const auto at = [](const std::vector<int>& vec, int i) { return vec[static_cast<std::size_t>(i)]; };
+  const int groups = pattern.groups();
+  // Adds h J_i^T x_i of the clamped rows of group g to rhs.
+  auto add_fixed = [&](int g, Eigen::VectorXd& rhs) {
+    for (int i = at(pattern.row_begin, g); i < at(pattern.row_begin, g + 1); ++i) {
+      if (x[i] == 0.0) continue;
+      for (int q = at(pattern.col_begin, g); q < at(pattern.col_begin, g + 1); ++q)
+        rhs[at(pattern.cols, q)] += h * x[i] * j(i, at(pattern.cols, q));
+    }
   };
   thread_local Eigen::MatrixXd k_mat;
   thread_local Eigen::VectorXd rhs;
   thread_local Eigen::LLT<Eigen::MatrixXd> llt;
+  thread_local std::vector<double> vals;
   Pivoting piv(m);
   const int max_iterations = 3 * m + 20;
   for (int it = 0; it < max_iterations; ++it) {
+    // K = H + h J_F^T diag(1/cfm) J_F (lower triangle only: LLT reads no more), and the rhs.
     k_mat = hm;
     rhs = p;
-    for (int i = 0; i < m; ++i) {
-      const Bound s = piv.state(i);
-      const int b0 = nz_begin[static_cast<std::size_t>(i)];
-      const int b1 = nz_begin[static_cast<std::size_t>(i) + 1];
-      if (s == Bound::Free) {
-        const double d = h / cfm[i];
-        for (int q = b0; q < b1; ++q) {
-          const int cq = nz[static_cast<std::size_t>(q)];
-          const double jq = d * j(i, cq);
-          rhs[cq] += jq * c[i];
-          for (int r = b0; r < b1; ++r) {
-            const int cr = nz[static_cast<std::size_t>(r)];
-            k_mat(cr, cq) += jq * j(i, cr);
-          }
+    for (int g = 0; g < groups; ++g) {
+      const int cb = at(pattern.col_begin, g);
+      const int nc = at(pattern.col_begin, g + 1) - cb;
+      for (int i = at(pattern.row_begin, g); i < at(pattern.row_begin, g + 1); ++i) {
+        const Bound s = piv.state(i);
+        if (s != Bound::Free) {
+          x[i] = s == Bound::Lo ? lo[i] : hi[i];
+          continue;
         }
-      } else {
-        x[i] = s == Bound::Lo ? lo[i] : hi[i];
-        for (int q = b0; q < b1; ++q) rhs[nz[static_cast<std::size_t>(q)]] += h * x[i] * j(i, nz[static_cast<std::size_t>(q)]);
+        x[i] = 0.0;
+        const double d = h / cfm[i];
+        vals.resize(static_cast<std::size_t>(nc));
+        for (int q = 0; q < nc; ++q) vals[static_cast<std::size_t>(q)] = j(i, at(pattern.cols, cb + q));
+        for (int q = 0; q < nc; ++q) {
+          const int cq = at(pattern.cols, cb + q);
+          const double dq = d * vals[static_cast<std::size_t>(q)];
+          rhs[cq] += dq * c[i];
+          for (int r = q; r < nc; ++r) k_mat(at(pattern.cols, cb + r), cq) += dq * vals[static_cast<std::size_t>(r)];
+        }
       }
+      add_fixed(g, rhs);
     }
     llt.compute(k_mat);
     v = llt.solve(rhs);
-    for (int i = 0; i < m; ++i) {
-      const double jv = row_dot(i, v);
-      if (piv.state(i) == Bound::Free) {
-        x[i] = (c[i] - jv) / cfm[i];
-        piv.check(i, x[i], 0.0, lo[i], hi[i]);
-      } else {
-        piv.check(i, x[i], (jv - c[i] + cfm[i] * x[i]) / h, lo[i], hi[i]);
+    for (int g = 0; g < groups; ++g) {
+      for (int i = at(pattern.row_begin, g); i < at(pattern.row_begin, g + 1); ++i) {
+        double jv = 0;
+        for (int q = at(pattern.col_begin, g); q < at(pattern.col_begin, g + 1); ++q)
+          jv += j(i, at(pattern.cols, q)) * v[at(pattern.cols, q)];
+        if (piv.state(i) == Bound::Free) {
+          x[i] = (c[i] - jv) / cfm[i];
+          piv.check(i, x[i], 0.0, lo[i], hi[i]);
+        } else {
+          piv.check(i, x[i], (jv - c[i] + cfm[i] * x[i]) / h, lo[i], hi[i]);
+        }
       }
     }
     if (piv.bad().empty()) return it + 1;
     piv.flip(x, lo);
   }
   // Iteration limit: clamp the forces and take the velocity they give.
+  for (int i = 0; i < m; ++i) x[i] = std::fmin(std::fmax(x[i], lo[i]), hi[i]);
   rhs = p;
-  for (int i = 0; i < m; ++i) {
-    x[i] = std::fmin(std::fmax(x[i], lo[i]), hi[i]);
-    for (int q = nz_begin[static_cast<std::size_t>(i)]; q < nz_begin[static_cast<std::size_t>(i) + 1]; ++q)
-      rhs[nz[static_cast<std::size_t>(q)]] += h * x[i] * j(i, nz[static_cast<std::size_t>(q)]);
-  }
+  for (int g = 0; g < groups; ++g) add_fixed(g, rhs);
   llt.compute(hm);
   v = llt.solve(rhs);
   return -1;

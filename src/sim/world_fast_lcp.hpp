@@ -6,8 +6,29 @@
 /// (Judice-Pires safeguard, then single pivots), which for these problems takes 1-3 dense solves.
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace gaitswarm::sim::detail {
+
+/// Sparsity of a row matrix J: rows come in groups of consecutive rows that share their nonzero
+/// columns (a contact's normal and friction rows; a hinge row alone, with one column). Group g
+/// holds rows [row_begin[g], row_begin[g + 1]) and columns cols[col_begin[g] .. col_begin[g + 1])
+/// in ascending order.
+struct RowPattern {
+  std::vector<int> cols;
+  std::vector<int> col_begin{0};
+  std::vector<int> row_begin{0};
+  void clear() {
+    cols.clear();
+    col_begin.assign(1, 0);
+    row_begin.assign(1, 0);
+  }
+  /// Closes a group of `rows` rows whose columns were appended to `cols` (sorted here).
+  void close_group(int rows);
+  int groups() const { return static_cast<int>(row_begin.size()) - 1; }
+  /// One group per row, from J's nonzero entries.
+  static RowPattern of(const Eigen::MatrixXd& j);
+};
 
 /// Solves the LCP; `x` holds the result (its input value is ignored). Returns the number of pivoting
 /// iterations used, or -1 when the iteration limit was hit (x is then the last, clamped iterate).
@@ -26,7 +47,7 @@ int solve_box_lcp(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eige
 /// no H^-1 is formed, and a row costs only its nonzero columns (a hinge row has one). Returns the
 /// iterations used, or -1 at the iteration limit (v, x from the last, clamped iterate).
 int solve_velocity_lcp(const Eigen::MatrixXd& hm, const Eigen::VectorXd& p, const Eigen::MatrixXd& j,
-                       const Eigen::VectorXd& c, const Eigen::VectorXd& cfm, const Eigen::VectorXd& lo,
+                       const RowPattern& pattern, const Eigen::VectorXd& c, const Eigen::VectorXd& cfm, const Eigen::VectorXd& lo,
                        const Eigen::VectorXd& hi, double h, Eigen::VectorXd& v, Eigen::VectorXd& x);
 
 }  // namespace gaitswarm::sim::detail

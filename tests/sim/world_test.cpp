@@ -405,7 +405,7 @@ TEST(WorldFastLcp, VelocitySpaceSolverMatchesTheBoxLcp) {
       hi[i] = kind == 0 ? 1e300 : (kind == 1 ? 0.5 : 1e300);
     }
     Eigen::VectorXd v, x;
-    ASSERT_GT(detail::solve_velocity_lcp(hm, p, jm, c, cfm, lo, hi, h, v, x), 0);
+    ASSERT_GT(detail::solve_velocity_lcp(hm, p, jm, detail::RowPattern::of(jm), c, cfm, lo, hi, h, v, x), 0);
     const Eigen::LLT<Eigen::MatrixXd> llt(hm);
     const Eigen::VectorXd v_free = llt.solve(p);
     Eigen::MatrixXd a = jm * llt.solve(jm.transpose());
