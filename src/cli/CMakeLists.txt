@@ -11,3 +11,4 @@ foreach(area simspark sim walk_engine fitness pso optim net master slave_swap ag
   endif()
 endforeach()
 set_target_properties(gaitswarm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+gaitswarm_pch(gaitswarm)

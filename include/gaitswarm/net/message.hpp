@@ -200,7 +200,11 @@ Envelope make_envelope(std::string run, const M& m) {
 template <class M>
 std::error_code decode(const Envelope& e, M& m, std::string* detail = nullptr) {
   if (e.type != M::kType) {
-    if (detail) *detail = "expected \"" + std::string(M::kType) + "\", got \"" + e.type + "\"";
+    if (detail) {
+      // Appended piece by piece: GCC 12 reports a bogus -Warray-bounds for "..." + std::string.
+      detail->assign("expected \"");
+      detail->append(M::kType).append("\", got \"").append(e.type).append("\"");
+    }
     return Errc::unexpected_message;
   }
   return from_body(e.body, m, detail);
