@@ -5,6 +5,7 @@
 #include "gaitswarm/common/config.hpp"
 #include "gaitswarm/common/rng.hpp"
 #include "gaitswarm/optim/algorithms.hpp"
+#include "optim/init_box.hpp"
 
 namespace gaitswarm::optim {
 
@@ -24,7 +25,7 @@ class CanonicalPso final : public Optimizer {
                std::uint64_t seed)
       : p_(p), box_(box), rng_(seed) {
     box_.validate();
-    init_box.validate();
+    check_init_box(box_, init_box, "pso");
     if (p.swarm_size < 1 || !(p.vmax_fraction > 0.0)) throw std::invalid_argument("pso: bad params");
     const std::size_t n = box_.dimension();
     x_.resize(static_cast<std::size_t>(p.swarm_size));

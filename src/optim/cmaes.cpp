@@ -8,6 +8,7 @@
 #include "gaitswarm/common/config.hpp"
 #include "gaitswarm/common/rng.hpp"
 #include "gaitswarm/optim/algorithms.hpp"
+#include "optim/init_box.hpp"
 
 namespace gaitswarm::optim {
 
@@ -26,7 +27,7 @@ class Cmaes final : public Optimizer {
   Cmaes(const CmaesParams& p, const SearchBox& box, const SearchBox& init_box, std::uint64_t seed)
       : box_(box), rng_(seed) {
     box_.validate();
-    init_box.validate();
+    check_init_box(box_, init_box, "cmaes");
     n_ = static_cast<Eigen::Index>(box_.dimension());
     const double nd = static_cast<double>(n_);
     lambda_ = p.lambda > 0 ? p.lambda : 4 + static_cast<int>(std::floor(3.0 * std::log(nd)));

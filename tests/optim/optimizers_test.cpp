@@ -140,5 +140,21 @@ TEST(Factories, GaAndCfoStartInTheInitialisationBox) {
   EXPECT_DOUBLE_EQ(whole[0][0], -10.0);
 }
 
+// Every factory refuses an initialisation box of the wrong dimension or outside the search box
+// (one shared check, optim/init_box.hpp), instead of reading past the box's arrays.
+TEST(Factories, EveryOptimiserRefusesABadInitialisationBox) {
+  const auto box = pso::SearchBox::uniform(3, -1, 1);
+  const auto short_box = pso::SearchBox::uniform(2, -1, 1);
+  const pso::SearchBox outside{{-2, -1, -1}, {0, 1, 1}};
+  for (const pso::SearchBox& bad : {short_box, outside}) {
+    EXPECT_THROW(make_pso(PsoParams{}, box, bad, 1), std::invalid_argument);
+    EXPECT_THROW(make_cmaes(CmaesParams{}, box, bad, 1), std::invalid_argument);
+    EXPECT_THROW(make_ga(GaParams{}, box, bad, 1), std::invalid_argument);
+    EXPECT_THROW(make_cfo(CfoParams{}, box, bad, 100), std::invalid_argument);
+  }
+  EXPECT_NO_THROW(make_pso(PsoParams{}, box, box, 1));
+  EXPECT_NO_THROW(make_cmaes(CmaesParams{}, box, box, 1));
+}
+
 }  // namespace
 }  // namespace gaitswarm::optim
