@@ -194,7 +194,7 @@ std::optional<AgentInfo> Simulation::agent_info(AgentId agent) const {
   info.not_standing_cycles = a->fall.not_standing_cycles();
   info.on_ground_cycles = a->fall.on_ground_cycles();
   info.frames_built = a->frames_built;
-  if (info.has_robot) info.torso = impl_->world_of(*a).sense(a->robot).torso;
+  if (info.has_robot) info.torso = impl_->world_of(*a).torso_pose(a->robot);
   return info;
 }
 

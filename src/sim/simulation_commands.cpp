@@ -36,22 +36,24 @@ Side side_of(simspark::TeamWord w) {
 }  // namespace
 
 void Simulation::Impl::realise(AgentSlot& a, const simspark::AgentCommand& cmd) {
-  auto log = logger("sim");
+  // Looked up only when something is logged: the registry lookup locks a mutex, and most
+  // commands (a joint velocity every cycle per joint) log nothing.
+  const auto log = [] { return logger("sim"); };
   std::visit(
       Overloaded{
           [&](const simspark::SceneCommand& c) {
             const auto type = c.effective_type();
             if (!type || *type < 0 || *type >= nao::kRobotTypeCount) {
-              log->warn("agent {}: unknown scene '{}' ignored", a.id, c.path);
+              log()->warn("agent {}: unknown scene '{}' ignored", a.id, c.path);
             } else if (a.robot >= 0 || a.pending_scene || a.ever_had_robot) {
-              log->warn("agent {}: second scene ignored (one robot per agent)", a.id);
+              log()->warn("agent {}: second scene ignored (one robot per agent)", a.id);
             } else {
               a.pending_scene = *type;
             }
           },
           [&](const simspark::InitCommand& c) {
             if (a.robot >= 0) a.pending_init = c;
-            else log->debug("agent {}: init before the robot exists ignored", a.id);
+            else log()->debug("agent {}: init before the robot exists ignored", a.id);
           },
           [&](const simspark::BeamCommand& c) {
             if (a.robot >= 0) a.pending_beam = c;
@@ -64,14 +66,14 @@ void Simulation::Impl::realise(AgentSlot& a, const simspark::AgentCommand& cmd) 
           },
           [&](const simspark::SynCommand&) { a.synced = true; },
           [&](const simspark::PassCommand&) {
-            log->debug("agent {}: pass mode is not supported; ignored", a.id);
+            log()->debug("agent {}: pass mode is not supported; ignored", a.id);
           },
       },
       cmd);
 }
 
 void Simulation::Impl::say(AgentSlot& speaker, const std::string& message) {
-  const Eigen::Vector3d from = world_of(speaker).sense(speaker.robot).torso.translation();
+  const Eigen::Vector3d from = world_of(speaker).torso_pose(speaker.robot).translation();
   for (auto& l : agents) {
     if (!l->alive || l->robot < 0 || l->field != speaker.field) continue;
     simspark::Heard h;
@@ -81,7 +83,7 @@ void Simulation::Impl::say(AgentSlot& speaker, const std::string& message) {
     if (l.get() == &speaker) {
       h.self = true;
     } else {
-      const Eigen::Vector3d to = world_of(*l).sense(l->robot).torso.translation();
+      const Eigen::Vector3d to = world_of(*l).torso_pose(l->robot).translation();
       if ((from - to).norm() > kHearRange) continue;
       int& cap = (l->side == speaker.side) ? l->hear_cap_mate : l->hear_cap_opp;
       if (cap < 2) continue;

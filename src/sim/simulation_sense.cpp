@@ -19,7 +19,7 @@ void Simulation::Impl::game_control() {
     AgentSlot& a = *ap;
     if (!a.alive || a.robot < 0) continue;
     World& w = world_of(a);
-    const Eigen::Vector3d torso = w.sense(a.robot).torso.translation();
+    const Eigen::Vector3d torso = w.torso_pose(a.robot).translation();
     // BeforeKickOff: robots whose parts overlap the opponent half go back to x = -+2.5 (spec 7.2;
     // the referee tests the colliders' bounding rectangle, approximated here by the part centres).
     // Parts are at most ~0.3 m from the torso, so the part poses are only read near the line.

@@ -102,6 +102,9 @@ struct World::Impl {
     detail::FastTree fast;  // Fast mode only
     Vector3d last_good_pos{0, 0, 0.45};  // torso centre of the last finite state (divergence guard)
     double last_good_yaw = 0;
+    // Hinge angles (blueprint hinge order) as read from ODE at World revision `angles_rev`.
+    mutable std::vector<double> angles;
+    mutable long angles_rev = -1;
   };
 
   WorldParams params;
@@ -116,6 +119,7 @@ struct World::Impl {
   std::map<int, Robot> robots;
   int next_id = 0;
   long steps = 0;
+  long revision = 0;  // bumped whenever bodies move (a step, a placement): invalidates cached angles
   long recoveries = 0;  // divergence-guard resets
   // Fast mode: the ball's tree and this step's contacts (no ODE contact joints are made).
   std::unique_ptr<detail::FastTree> ball_tree;
@@ -130,6 +134,17 @@ struct World::Impl {
     return it->second;
   }
   const Robot& robot(int id) const { return const_cast<Impl*>(this)->robot(id); }
+
+  /// The robot's hinge angles (dJointGetHingeAngle, blueprint hinge order), read from ODE at most
+  /// once per revision: the effectors, the step and the perceptors all need them every cycle.
+  const std::vector<double>& hinge_angles(const Robot& r) const {
+    if (r.angles_rev != revision) {
+      r.angles.resize(r.hinges.size());
+      for (std::size_t i = 0; i < r.hinges.size(); ++i) r.angles[i] = dJointGetHingeAngle(r.hinges[i]);
+      r.angles_rev = revision;
+    }
+    return r.angles;
+  }
 
   static void near_callback(void* data, dGeomID a, dGeomID b) {
     auto* self = static_cast<Impl*>(data);
@@ -176,6 +191,7 @@ struct World::Impl {
   }
 
   void place(Robot& r, const Vector3d& pos, const Matrix3d& m) {
+    ++revision;
     const Vector3d p0 = to_eigen(dBodyGetPosition(r.bodies[0]));
     for (dBodyID b : r.bodies) {
       const Vector3d p = pos + m * (to_eigen(dBodyGetPosition(b)) - p0);
@@ -432,7 +448,7 @@ void World::set_joint_velocity(int id, nao::Joint joint, double velocity) {
   const auto& hs = r.bp->hinges[static_cast<std::size_t>(hi)];
   dJointID j = r.hinges[static_cast<std::size_t>(hi)];
   const double v = std::copysign(std::min(std::abs(velocity), hs.max_speed), velocity);
-  const double angle = dJointGetHingeAngle(j);
+  const double angle = impl_->hinge_angles(r)[static_cast<std::size_t>(hi)];
   if (angle > hs.lo && angle < hs.hi) dJointSetHingeParam(j, dParamVel, f32(v));
   if (v != 0) dBodyEnable(r.bodies[static_cast<std::size_t>(hs.child)]);
 }
@@ -460,7 +476,10 @@ void World::step() {
   dSpaceCollide(w.top, &w, &Impl::near_callback);
   if (w.fast()) {
     w.fast_trees.clear();
-    for (auto& [id, r] : w.robots) w.fast_trees.push_back(&r.fast);
+    for (auto& [id, r] : w.robots) {
+      r.fast.known_angles = r.angles_rev == w.revision ? r.angles.data() : nullptr;
+      w.fast_trees.push_back(&r.fast);
+    }
     if (w.ball_tree) w.fast_trees.push_back(w.ball_tree.get());
     const detail::FastParams fp{kStep, kGravity, kWorldCfm, dWorldGetERP(w.world), kSurfaceLayer, dInfinity};
     detail::fast_step(fp, w.fast_trees, w.fast_contacts);
@@ -468,7 +487,11 @@ void World::step() {
   } else {
     dWorldStep(w.world, kStep);
   }
-  for (auto& [id, r] : w.robots) w.read_feet(r);
+  ++w.revision;
+  for (auto& [id, r] : w.robots) {
+    r.fast.known_angles = nullptr;
+    w.read_feet(r);
+  }
   dJointGroupEmpty(w.contacts);
   ++w.steps;
 }
@@ -476,9 +499,10 @@ void World::step() {
 RobotSense World::sense(int id) const {
   const auto& r = impl_->robot(id);
   RobotSense s;
+  const std::vector<double>& angles = impl_->hinge_angles(r);
   for (std::size_t j = 0; j < s.joint_angle.size(); ++j) {
     const int hi = r.hinge_index[j];
-    s.joint_angle[j] = hi < 0 ? 0.0 : dJointGetHingeAngle(r.hinges[static_cast<std::size_t>(hi)]);
+    s.joint_angle[j] = hi < 0 ? 0.0 : angles[static_cast<std::size_t>(hi)];
   }
   dBodyID torso = r.bodies[0];
   const Matrix3d rot = to_eigen_rot(dBodyGetRotation(torso));
@@ -492,6 +516,14 @@ RobotSense World::sense(int id) const {
   s.head.translation() = to_eigen(dBodyGetPosition(head));
   s.resting = std::none_of(r.bodies.begin(), r.bodies.end(), [](dBodyID b) { return dBodyIsEnabled(b) != 0; });
   return s;
+}
+
+Eigen::Isometry3d World::torso_pose(int id) const {
+  dBodyID torso = impl_->robot(id).bodies[0];
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = to_eigen_rot(dBodyGetRotation(torso));
+  pose.translation() = to_eigen(dBodyGetPosition(torso));
+  return pose;
 }
 
 std::vector<BodyPose> World::body_poses(int id) const {

@@ -150,7 +150,7 @@ void prepare(Work& w, const FastParams& prm) {
   w.qd.segment<3>(3) = v3(dBodyGetLinearVel(root));
   for (int i = 1; i < w.n; ++i) {
     dJointID j = t.hinges[static_cast<std::size_t>(i) - 1].joint;
-    w.angle[static_cast<std::size_t>(i)] = dJointGetHingeAngle(j);
+    w.angle[static_cast<std::size_t>(i)] = t.known_angles ? t.known_angles[i - 1] : dJointGetHingeAngle(j);
     w.qd[hinge_dof(i)] = dJointGetHingeAngleRate(j);
   }
   kinematics(w);
@@ -178,7 +178,9 @@ void prepare(Work& w, const FastParams& prm) {
     const Vector3d vc = w.vel[iu].tail<3>() + om.cross(c);
     dBodyID b = t.bodies[iu];
     const Vector3d f_ext = v3(dBodyGetForce(b)) + Vector3d(0, 0, m * prm.gravity_z);
-    const Vector3d n_ext = v3(dBodyGetTorque(b)) + gyroscopic_torque(iw, om, h);
+    // ODE's implicit gyroscopic torque is zero (to rounding) for a sphere's inertia c I: the
+    // inverse of c (I - h [w]x) maps c w back to w. The 11 spheres of a NAO skip the 3 x 3 solve.
+    const Vector3d n_ext = v3(dBodyGetTorque(b)) + (t.isotropic[iu] ? Vector3d::Zero() : gyroscopic_torque(iw, om, h));
     w.force[iu] = I * w.acc[iu] + wrench_at(c, m * om.cross(vc) - f_ext, -n_ext);
   }
   VectorXd bias(w.dof);
@@ -526,6 +528,8 @@ void build_fast_tree(FastTree& tree, const std::vector<dBodyID>& bodies, const s
     dBodyGetMass(bodies[i], &m);
     tree.mass.push_back(m.mass);
     tree.inertia.push_back(rot3(m.I));
+    const Matrix3d& in = tree.inertia.back();
+    tree.isotropic.push_back(in.isDiagonal(0.0) && in(0, 0) == in(1, 1) && in(1, 1) == in(2, 2));
     tree.refs[i] = {&tree, static_cast<int>(i)};
     dBodySetData(bodies[i], &tree.refs[i]);
   }

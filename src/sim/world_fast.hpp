@@ -51,6 +51,7 @@ struct FastTree {
   std::vector<FastHinge> hinges;
   std::vector<double> mass;                ///< kg
   std::vector<Eigen::Matrix3d> inertia;    ///< about the centre, body frame, kg m^2
+  std::vector<char> isotropic;             ///< inertia = c * identity: no gyroscopic torque
   std::vector<FastBodyRef> refs;           ///< dBodyGetData targets (stable addresses)
   // ODE auto-disable bookkeeping (per body, util.cpp dInternalHandleAutoDisabling semantics).
   std::vector<int> steps_left;
@@ -58,6 +59,9 @@ struct FastTree {
   int idle_steps = 10;
   double lin_threshold_sq = 1e-4;
   double ang_threshold_sq = 1e-4;
+  /// Hinge angles of the current ODE state in hinge order (dJointGetHingeAngle values), if the
+  /// owner already read them since the bodies last moved; null: fast_step reads them from ODE.
+  const double* known_angles = nullptr;
 };
 
 /// Builds a tree from ODE bodies in their zero pose (joint angles 0) and the hinges attaching

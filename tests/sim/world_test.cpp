@@ -463,3 +463,38 @@ TEST(World, DivergenceGuardFast) { check_divergence_guard(PhysicsMode::Fast); }
 
 }  // namespace
 }  // namespace gaitswarm::sim
+
+namespace gaitswarm::sim {
+namespace {
+
+// The hinge angles are read from ODE once per state (a step or a placement moves the bodies) and
+// shared by the effectors, the fast stepper and the perceptors; a stale copy would show up here:
+// a rigid move keeps them, the divergence guard's reset to the zero pose clears them at once, and
+// a joint driven across a step moves by its commanded rate.
+void check_angles_follow_the_state(PhysicsMode mode) {
+  WorldParams p;
+  p.physics = mode;
+  World w(p);
+  const int id = standing_robot(w);
+  const auto arm = static_cast<std::size_t>(nao::index(nao::Joint::LShoulderPitch));
+  w.set_joint_velocity(id, nao::Joint::LShoulderPitch, -2.0);
+  for (int i = 0; i < 20; ++i) w.step();
+  const double raised = w.sense(id).joint_angle[arm];
+  EXPECT_LT(raised, -0.5);
+  w.translate_robot(id, {-2.0, 1.0, 0.5});
+  EXPECT_NEAR(w.sense(id).joint_angle[arm], raised, 1e-9);
+  w.set_joint_velocity(id, nao::Joint::LShoulderPitch, 1.0);
+  w.step();
+  EXPECT_NEAR(w.sense(id).joint_angle[arm], raised + 0.02, 0.01);
+  w.set_joint_velocity(id, nao::Joint::LShoulderPitch, 0.0);
+  w.translate_robot(id, {std::nan(""), 0.0, 0.4});
+  w.step();  // guard: back to the zero pose before this step
+  EXPECT_EQ(w.divergence_resets(), 1);
+  EXPECT_NEAR(w.sense(id).joint_angle[arm], 0.0, 0.02);
+}
+
+TEST(World, SensedAnglesFollowTheStateExact) { check_angles_follow_the_state(PhysicsMode::Exact); }
+TEST(World, SensedAnglesFollowTheStateFast) { check_angles_follow_the_state(PhysicsMode::Fast); }
+
+}  // namespace
+}  // namespace gaitswarm::sim

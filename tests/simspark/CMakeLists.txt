@@ -1,7 +1,9 @@
 gaitswarm_test(gaitswarm_simspark_tests
   SOURCES framing_test.cpp sexp_test.cpp perception_test.cpp command_test.cpp trainer_test.cpp
-          connection_test.cpp
+          connection_test.cpp wire_format_test.cpp
   DEPS gaitswarm::simspark nlohmann_json::nlohmann_json)
+# wire_format_test.cpp checks an internal codec helper (src/simspark/detail).
+target_include_directories(gaitswarm_simspark_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # Bounded random-input test, a few seconds.
 gaitswarm_test(gaitswarm_simspark_fuzz_tests

@@ -103,6 +103,8 @@ class World {
   void step();
 
   RobotSense sense(int id) const;
+  /// The torso's pose alone (sense(id).torso without reading the joints and feet).
+  Eigen::Isometry3d torso_pose(int id) const;
   /// Poses of the robot parts (for vision and the monitor).
   std::vector<BodyPose> body_poses(int id) const;
 

@@ -16,9 +16,10 @@ namespace gaitswarm::simspark::detail {
 inline constexpr double kDegToRad = std::numbers::pi / 180.0;
 inline constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-/// Appends `v` as fixed-point with 2 decimals (printf "%.2f": "-0.00" for negative zero and tiny
-/// negatives), the server's float format.
-inline void append_fixed2(std::string& out, double v) {
+/// Appends `v` with to_chars' fixed 2-decimal notation (printf "%.2f": "-0.00" for negative zero
+/// and tiny negatives, exact ties to even), the server's float format. `append_fixed2` gives the
+/// same bytes faster.
+inline void append_fixed2_exact(std::string& out, double v) {
   char buf[400];  // fixed notation of the largest double needs 309 digits + sign + ".dd"
   const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 2);
   if (r.ec != std::errc{}) {
@@ -26,6 +27,42 @@ inline void append_fixed2(std::string& out, double v) {
     return;
   }
   out.append(buf, r.ptr);
+}
+
+/// Appends `v` as fixed-point with 2 decimals, byte for byte as append_fixed2_exact. Sense
+/// messages carry about 70 numbers per cycle and general fixed-precision formatting was a tenth of
+/// the simulator's per-cycle work, so moderate magnitudes take an integer path: t = |v| * 100 is
+/// within half an ulp (< 2^-20) of the exact product, so rounding t to the nearest integer is the
+/// correctly rounded result except within 2^-19 of a tie, which (like large or non-finite values)
+/// goes to to_chars.
+inline void append_fixed2(std::string& out, double v) {
+  const double a = std::fabs(v);
+  const double t = a * 100.0;
+  if (!(t < 4294967296.0)) {  // 2^32; also NaN
+    append_fixed2_exact(out, v);
+    return;
+  }
+  const double n = std::floor(t);
+  const double f = t - n;  // exact: t < 2^32
+  if (std::fabs(f - 0.5) < 0x1p-19) {
+    append_fixed2_exact(out, v);
+    return;
+  }
+  auto r = static_cast<unsigned long long>(n) + (f > 0.5 ? 1 : 0);
+  char buf[24];
+  char* e = buf + sizeof buf;
+  char* p = e;
+  *--p = static_cast<char>('0' + r % 10);
+  r /= 10;
+  *--p = static_cast<char>('0' + r % 10);
+  r /= 10;
+  *--p = '.';
+  do {
+    *--p = static_cast<char>('0' + r % 10);
+    r /= 10;
+  } while (r != 0);
+  if (std::signbit(v)) *--p = '-';
+  out.append(p, e);
 }
 
 inline void append_int(std::string& out, long long v) {
