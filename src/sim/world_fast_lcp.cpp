@@ -58,6 +58,53 @@ class Pivoting {
 
 }  // namespace
 
+bool ltl_in_place(Eigen::MatrixXd& a) {
+  const Eigen::Index n = a.rows();
+  double* d = a.data();  // column-major: a(i, j) = d[i + j * n]
+  std::vector<Eigen::Index> heap;
+  Eigen::Index stack[64];
+  Eigen::Index* nz = stack;
+  if (n > 64) {
+    heap.resize(static_cast<std::size_t>(n));
+    nz = heap.data();
+  }
+  for (Eigen::Index k = n - 1; k >= 0; --k) {
+    const double dkk = d[k + k * n];
+    if (!(dkk > 0.0)) return false;
+    const double r = std::sqrt(dkk);
+    d[k + k * n] = r;
+    Eigen::Index count = 0;
+    for (Eigen::Index i = 0; i < k; ++i) {
+      double& lki = d[k + i * n];
+      if (lki == 0.0) continue;
+      lki /= r;
+      nz[count++] = i;
+    }
+    // A(i, j) -= L(k, i) L(k, j) over the nonzeros of row k, lower triangle (j <= i).
+    for (Eigen::Index p = 0; p < count; ++p) {
+      const Eigen::Index i = nz[p];
+      const double lki = d[k + i * n];
+      for (Eigen::Index q = 0; q <= p; ++q) d[i + nz[q] * n] -= lki * d[k + nz[q] * n];
+    }
+  }
+  return true;
+}
+
+void ltl_solve(const Eigen::MatrixXd& l, Eigen::VectorXd& b) {
+  const Eigen::Index n = l.rows();
+  for (Eigen::Index k = n - 1; k >= 0; --k) {  // L^T y = b, from the last row up
+    const double y = b[k] / l(k, k);
+    b[k] = y;
+    if (y != 0.0)
+      for (Eigen::Index i = 0; i < k; ++i) b[i] -= l(k, i) * y;
+  }
+  for (Eigen::Index k = 0; k < n; ++k) {  // L x = y
+    double s = b[k];
+    for (Eigen::Index i = 0; i < k; ++i) s -= l(k, i) * b[i];
+    b[k] = s / l(k, k);
+  }
+}
+
 int solve_box_lcp(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& lo,
                   const Eigen::VectorXd& hi, Eigen::VectorXd& x) {
   const int m = static_cast<int>(b.size());
@@ -138,12 +185,12 @@ int solve_velocity_lcp(const Eigen::MatrixXd& hm, const Eigen::VectorXd& p, cons
   };
   thread_local Eigen::MatrixXd k_mat;
   thread_local Eigen::VectorXd rhs;
-  thread_local Eigen::LLT<Eigen::MatrixXd> llt;
   thread_local std::vector<double> vals;
   Pivoting piv(m);
   const int max_iterations = 3 * m + 20;
-  for (int it = 0; it < max_iterations; ++it) {
-    // K = H + h J_F^T diag(1/cfm) J_F (lower triangle only: LLT reads no more), and the rhs.
+  // K = H + h J_F^T diag(1/cfm) J_F (lower triangle only: the factorisation reads no more), and
+  // the rhs; clamped rows get their bound.
+  auto assemble = [&] {
     k_mat = hm;
     rhs = p;
     for (int g = 0; g < groups; ++g) {
@@ -168,8 +215,16 @@ int solve_velocity_lcp(const Eigen::MatrixXd& hm, const Eigen::VectorXd& p, cons
       }
       add_fixed(g, rhs);
     }
-    llt.compute(k_mat);
-    v = llt.solve(rhs);
+  };
+  for (int it = 0; it < max_iterations; ++it) {
+    assemble();
+    if (ltl_in_place(k_mat)) {
+      v = rhs;
+      ltl_solve(k_mat, v);
+    } else {  // positive definite in exact arithmetic; a rounding breakdown goes to Eigen's LDLT
+      assemble();
+      v = k_mat.selfadjointView<Eigen::Lower>().ldlt().solve(rhs);
+    }
     for (int g = 0; g < groups; ++g) {
       for (int i = at(pattern.row_begin, g); i < at(pattern.row_begin, g + 1); ++i) {
         double jv = 0;
@@ -190,8 +245,13 @@ int solve_velocity_lcp(const Eigen::MatrixXd& hm, const Eigen::VectorXd& p, cons
   for (int i = 0; i < m; ++i) x[i] = std::fmin(std::fmax(x[i], lo[i]), hi[i]);
   rhs = p;
   for (int g = 0; g < groups; ++g) add_fixed(g, rhs);
-  llt.compute(hm);
-  v = llt.solve(rhs);
+  k_mat = hm;
+  if (ltl_in_place(k_mat)) {
+    v = rhs;
+    ltl_solve(k_mat, v);
+  } else {
+    v = hm.selfadjointView<Eigen::Lower>().ldlt().solve(rhs);
+  }
   return -1;
 }
 

@@ -30,6 +30,18 @@ struct RowPattern {
   static RowPattern of(const Eigen::MatrixXd& j);
 };
 
+/// Factorises the small SPD systems of the stepper (n ~ 28) as A = L^T L in place (Featherstone's
+/// LTL: L lower triangular, eliminated from the last row up): reads the lower triangle of the
+/// column-major `a` and leaves L there (the strict upper triangle is not touched). A joint-space
+/// mass matrix with parents numbered before children, plus rows that couple a body with its
+/// ancestors (motors, contacts), has no fill-in in this order, and the zero entries are skipped,
+/// so the cost is sum over rows of (nonzeros)^2 instead of n^3 / 6; Eigen's dense LLT was a tenth
+/// of a moving-NAO step. Any sparsity is allowed (fill-in is then just computed). Returns false
+/// (a partly overwritten) if A is not positive definite.
+bool ltl_in_place(Eigen::MatrixXd& a);
+/// Solves L^T L x = b in place (b becomes x) with L from ltl_in_place.
+void ltl_solve(const Eigen::MatrixXd& l, Eigen::VectorXd& b);
+
 /// Solves the LCP; `x` holds the result (its input value is ignored). Returns the number of pivoting
 /// iterations used, or -1 when the iteration limit was hit (x is then the last, clamped iterate).
 int solve_box_lcp(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& lo,

@@ -498,3 +498,66 @@ TEST(World, SensedAnglesFollowTheStateFast) { check_angles_follow_the_state(Phys
 
 }  // namespace
 }  // namespace gaitswarm::sim
+
+namespace gaitswarm::sim {
+namespace {
+
+// The stepper's own factorisation A = L^T L against Eigen's LLT on SPD matrices with the mass
+// matrix's kind of sparsity (a dense 6 x 6 root block, sparse couplings: fill-in happens and must
+// be computed), and its refusal of indefinite ones.
+TEST(WorldFastLcp, LtlFactorisationMatchesEigenAndRefusesIndefiniteMatrices) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    const int n = 6 + trial % 25;
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k <= i; ++k)
+        if (i < 6 || k < 6 || u(rng) > 0.6) b(i, k) = u(rng);
+    const Eigen::MatrixXd a = b * b.transpose() + 1e-3 * Eigen::MatrixXd::Identity(n, n);
+    Eigen::VectorXd rhs(n);
+    for (int i = 0; i < n; ++i) rhs[i] = u(rng);
+    Eigen::MatrixXd l = a;
+    l.triangularView<Eigen::StrictlyUpper>().setConstant(7.0);  // must be ignored
+    ASSERT_TRUE(detail::ltl_in_place(l));
+    Eigen::VectorXd x = rhs;
+    detail::ltl_solve(l, x);
+    const Eigen::VectorXd ref = a.llt().solve(rhs);
+    EXPECT_LT((x - ref).cwiseAbs().maxCoeff(), 1e-8 * (1.0 + ref.cwiseAbs().maxCoeff())) << "trial " << trial;
+    EXPECT_LT((a * x - rhs).cwiseAbs().maxCoeff(), 1e-9) << "trial " << trial;
+    const Eigen::MatrixXd lower = l.triangularView<Eigen::Lower>();
+    EXPECT_LT((lower.transpose() * lower - a).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + a.cwiseAbs().maxCoeff()));
+    EXPECT_EQ(l(0, n - 1), 7.0);
+  }
+  // A tree (parents before children, as the joint-space coordinates are numbered): A = L^T L with
+  // L(k, i) != 0 only for ancestors i of k comes back as that L, and its zeros stay exact zeros.
+  for (int trial = 0; trial < 20; ++trial) {
+    const int n = 28;
+    std::vector<int> parent(n, -1);
+    for (int k = 1; k < n; ++k) parent[static_cast<std::size_t>(k)] = std::uniform_int_distribution<int>(0, k - 1)(rng);
+    Eigen::MatrixXd l = Eigen::MatrixXd::Zero(n, n);
+    for (int k = 0; k < n; ++k) {
+      l(k, k) = 1.0 + std::abs(u(rng));
+      for (int i = parent[static_cast<std::size_t>(k)]; i >= 0; i = parent[static_cast<std::size_t>(i)]) l(k, i) = u(rng);
+    }
+    const Eigen::MatrixXd a = l.transpose() * l;
+    Eigen::MatrixXd f = a;
+    ASSERT_TRUE(detail::ltl_in_place(f));
+    int zeros = 0;
+    for (int k = 0; k < n; ++k)
+      for (int i = 0; i <= k; ++i) {
+        EXPECT_NEAR(f(k, i), l(k, i), 1e-10) << k << "," << i;
+        if (l(k, i) == 0.0) {
+          EXPECT_EQ(f(k, i), 0.0) << "fill-in at " << k << "," << i;
+          ++zeros;
+        }
+      }
+    EXPECT_GT(zeros, 0);
+  }
+  Eigen::MatrixXd indefinite(2, 2);
+  indefinite << 1.0, 2.0, 2.0, 1.0;
+  EXPECT_FALSE(detail::ltl_in_place(indefinite));
+}
+
+}  // namespace
+}  // namespace gaitswarm::sim
