@@ -161,7 +161,7 @@ void prepare(Work& w, const FastParams& prm) {
   w.acc[0].setZero();
   for (int i = 0; i < w.n; ++i) {
     const auto iu = static_cast<std::size_t>(i);
-    const Matrix3d iw = w.rot[iu] * t.inertia[iu] * w.rot[iu].transpose();
+    const Matrix3d iw = t.isotropic[iu] ? t.inertia[iu] : Matrix3d(w.rot[iu] * t.inertia[iu] * w.rot[iu].transpose());
     const Vector3d c = w.x[iu] - w.o;
     const double m = t.mass[iu];
     const Matrix3d cx = skew(c);

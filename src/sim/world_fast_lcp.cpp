@@ -152,7 +152,8 @@ int solve_box_lcp(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eige
 }
 
 void RowPattern::close_group(int rows) {
-  std::sort(cols.begin() + col_begin.back(), cols.end());
+  const auto first = cols.begin() + col_begin.back();
+  if (!std::is_sorted(first, cols.end())) std::sort(first, cols.end());  // a chain is sorted already
   col_begin.push_back(static_cast<int>(cols.size()));
   row_begin.push_back(row_begin.back() + rows);
 }
