@@ -183,7 +183,8 @@ void prepare(Work& w, const FastParams& prm) {
     const Vector3d n_ext = v3(dBodyGetTorque(b)) + (t.isotropic[iu] ? Vector3d::Zero() : gyroscopic_torque(iw, om, h));
     w.force[iu] = I * w.acc[iu] + wrench_at(c, m * om.cross(vc) - f_ext, -n_ext);
   }
-  VectorXd bias(w.dof);
+  thread_local VectorXd bias;
+  bias.resize(w.dof);
   for (int i = w.n - 1; i >= 1; --i) {
     const auto iu = static_cast<std::size_t>(i);
     bias[hinge_dof(i)] = w.s[iu].dot(w.force[iu]);
@@ -362,6 +363,15 @@ struct Island {
 };
 
 thread_local std::vector<Work> t_works;
+/// fast_step's per-step bookkeeping, kept between steps so that a step allocates nothing.
+struct StepScratch {
+  std::vector<char> touched, awake, island_awake;
+  std::vector<std::array<int, 2>> ctree;
+  std::vector<int> up, island_of;
+  std::vector<Island> islands;  // the first `count` are this step's
+  std::size_t count = 0;
+};
+thread_local StepScratch t_scratch;
 thread_local Rows t_rows;
 
 const FastBodyRef* ref_of(dBodyID b) { return b == nullptr ? nullptr : static_cast<const FastBodyRef*>(dBodyGetData(b)); }
@@ -571,7 +581,9 @@ void build_fast_tree(FastTree& tree, const std::vector<dBodyID>& bodies, const s
 void fast_step(const FastParams& prm, const std::vector<FastTree*>& trees, std::vector<FastContact>& contacts) {
   const std::size_t nt = trees.size();
   if (t_works.size() < nt) t_works.resize(nt);
-  std::vector<char> touched(nt, 0);
+  StepScratch& sc = t_scratch;
+  std::vector<char>& touched = sc.touched;
+  touched.assign(nt, 0);
   auto tree_index = [&](const FastBodyRef* r) -> int {
     if (r == nullptr) return -1;
     for (std::size_t i = 0; i < nt; ++i)
@@ -579,7 +591,8 @@ void fast_step(const FastParams& prm, const std::vector<FastTree*>& trees, std::
     return -1;
   };
   // Contacts: body 1 never static (dJointAttach swaps and reverses the normal).
-  std::vector<std::array<int, 2>> ctree(contacts.size());
+  std::vector<std::array<int, 2>>& ctree = sc.ctree;
+  ctree.resize(contacts.size());
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     FastContact& c = contacts[k];
     if (c.b1 == nullptr) {
@@ -591,7 +604,8 @@ void fast_step(const FastParams& prm, const std::vector<FastTree*>& trees, std::
       if (t >= 0) touched[static_cast<std::size_t>(t)] = 1;
   }
   // Auto-disable (before stepping, with the velocities of the last step).
-  std::vector<char> awake(nt, 0);
+  std::vector<char>& awake = sc.awake;
+  awake.assign(nt, 0);
   for (std::size_t ti = 0; ti < nt; ++ti) {
     FastTree& t = *trees[ti];
     const bool has_joints = t.bodies.size() > 1 || touched[ti] != 0;
@@ -613,15 +627,19 @@ void fast_step(const FastParams& prm, const std::vector<FastTree*>& trees, std::
     }
   }
   // Islands: trees joined by contacts; an island is stepped if any of its trees is awake.
-  std::vector<int> up(nt);
+  std::vector<int>& up = sc.up;
+  up.resize(nt);
   std::iota(up.begin(), up.end(), 0);
   for (const auto& ct : ctree)
     if (ct[0] >= 0 && ct[1] >= 0) up[static_cast<std::size_t>(find_root(up, ct[0]))] = find_root(up, ct[1]);
-  std::vector<char> island_awake(nt, 0);
+  std::vector<char>& island_awake = sc.island_awake;
+  island_awake.assign(nt, 0);
   for (std::size_t ti = 0; ti < nt; ++ti)
     if (awake[ti] != 0) island_awake[static_cast<std::size_t>(find_root(up, static_cast<int>(ti)))] = 1;
-  std::vector<Island> islands;
-  std::vector<int> island_of(nt, -1);
+  std::vector<Island>& islands = sc.islands;
+  sc.count = 0;
+  std::vector<int>& island_of = sc.island_of;
+  island_of.assign(nt, -1);
   for (std::size_t ti = 0; ti < nt; ++ti) {
     FastTree& t = *trees[ti];
     const auto root = static_cast<std::size_t>(find_root(up, static_cast<int>(ti)));
@@ -641,8 +659,10 @@ void fast_step(const FastParams& prm, const std::vector<FastTree*>& trees, std::
       t.disabled_by_us[i] = 0;
     }
     if (island_of[root] < 0) {
-      island_of[root] = static_cast<int>(islands.size());
-      islands.emplace_back();
+      island_of[root] = static_cast<int>(sc.count++);
+      if (islands.size() < sc.count) islands.emplace_back();
+      islands[sc.count - 1].works.clear();
+      islands[sc.count - 1].contacts.clear();
     }
     Work& w = t_works[ti];
     w.tree = &t;
@@ -655,7 +675,7 @@ void fast_step(const FastParams& prm, const std::vector<FastTree*>& trees, std::
     const int isl = island_of[static_cast<std::size_t>(find_root(up, t))];
     if (isl >= 0) islands[static_cast<std::size_t>(isl)].contacts.push_back(&contacts[k]);
   }
-  for (Island& isl : islands) step_island(isl, prm, prm.world_cfm, prm.world_erp);
+  for (std::size_t i = 0; i < sc.count; ++i) step_island(islands[i], prm, prm.world_cfm, prm.world_erp);
 }
 
 }  // namespace gaitswarm::sim::detail
