@@ -134,14 +134,19 @@ std::vector<double> ParallelEvaluator::evaluate(std::span<const optim::Point> ba
 
 namespace {
 
-fitness::RunnerOptions runner_options(const fitness::FitnessConfig& fc, int robot_type, const OwnSimulator& sim) {
-  return fitness::make_runner_options(fc, robot_type, "127.0.0.1", sim.agent_port(), sim.monitor_port());
+fitness::RunnerOptions runner_options(const fitness::FitnessConfig& fc, int robot_type, const OwnSimulator& sim,
+                                      const std::optional<fitness::GaitSwitch>& gait_switch) {
+  fitness::RunnerOptions ro =
+      fitness::make_runner_options(fc, robot_type, "127.0.0.1", sim.agent_port(), sim.monitor_port());
+  if (gait_switch) ro.gait_switch = gait_switch;
+  return ro;
 }
 
 }  // namespace
 
 void run_protocol_jobs(std::vector<ProtocolJob>& jobs, const std::string& fitness_file, const std::string& physics,
-                       int workers, const std::atomic<bool>& stop, const std::function<void(int, int)>& progress) {
+                       int workers, const std::atomic<bool>& stop, const std::function<void(int, int)>& progress,
+                       const std::optional<fitness::GaitSwitch>& gait_switch) {
   if (jobs.empty()) return;
   auto log = logger("compare");
   const fitness::FitnessConfig fc = fitness::load_fitness_config(fitness_file);
@@ -160,7 +165,7 @@ void run_protocol_jobs(std::vector<ProtocolJob>& jobs, const std::string& fitnes
       sim.reset();
       try {
         sim = std::make_unique<OwnSimulator>(physics);
-        runner = std::make_unique<fitness::EpisodeRunner>(runner_options(fc, jobs.front().walk.robot_type, *sim));
+        runner = std::make_unique<fitness::EpisodeRunner>(runner_options(fc, jobs.front().walk.robot_type, *sim, gait_switch));
         if (auto err = runner->connect()) {
           log->error("test worker {}: cannot connect: {}", index, err->message);
           return false;

@@ -17,6 +17,7 @@
 #include "cli/own_simulator.hpp"
 #include "gaitswarm/agent_client/fitness_backend.hpp"
 #include "gaitswarm/agent_client/train_config.hpp"
+#include "gaitswarm/fitness/episode.hpp"
 #include "gaitswarm/fitness/protocol.hpp"
 #include "gaitswarm/optim/optimizer.hpp"
 #include "gaitswarm/walk_engine/parameters.hpp"
@@ -79,9 +80,12 @@ struct ProtocolJob {
 };
 
 /// Runs the jobs on `workers` own simulators (one EpisodeRunner each), `fitness_file` the episode
-/// config. `progress(done, total)` is called on the calling thread. Stops early when `stop` is set
-/// (jobs left incomplete).
+/// config, every job's trials seeded from its params.seed. `progress(done, total)` is called on the
+/// calling thread. A worker whose simulator is lost restarts it; one that cannot start one stops.
+/// Stops early when `stop` is set (jobs left incomplete). With `gait_switch`, every episode blends
+/// to its straight set on straight stretches (`gaitswarm eval --switch-from`).
 void run_protocol_jobs(std::vector<ProtocolJob>& jobs, const std::string& fitness_file, const std::string& physics,
-                       int workers, const std::atomic<bool>& stop, const std::function<void(int, int)>& progress);
+                       int workers, const std::atomic<bool>& stop, const std::function<void(int, int)>& progress,
+                       const std::optional<fitness::GaitSwitch>& gait_switch = std::nullopt);
 
 }  // namespace gaitswarm::cli

@@ -1,22 +1,18 @@
 #include "cli/validate.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
-#include <memory>
-#include <mutex>
 #include <numbers>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
-#include "cli/own_simulator.hpp"
+#include "cli/compare_workers.hpp"
 #include "gaitswarm/agent_client/run_files.hpp"
 #include "gaitswarm/common/config.hpp"
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/common/log.hpp"
-#include "gaitswarm/common/rng.hpp"
-#include "gaitswarm/fitness/config.hpp"
 #include "gaitswarm/fitness/episode.hpp"
 #include "gaitswarm/report/csv.hpp"
 #include "gaitswarm/walk_engine/parameter_files.hpp"
@@ -154,70 +150,37 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
   pp.protocol = o.protocol;
   pp.trials = o.trials;
   pp.seed = o.seed;
-  const std::vector<double> angles = pp.protocol == fitness::Protocol::Straight ? std::vector<double>{0.0} : pp.angles;
-  const fitness::FitnessConfig fc = fitness::load_fitness_config(dir / "fitness/f1.json");
+  const int angles = pp.protocol == fitness::Protocol::Straight ? 1 : static_cast<int>(pp.angles.size());
 
-  // Jobs: (candidate, angle, trial), the same trial seeds for every candidate.
-  struct Job {
-    std::size_t cand;
-    double angle;
-    int index;
-    std::uint64_t seed;
-  };
-  std::vector<Job> jobs;
-  {
-    Rng seeds(pp.seed);
-    std::vector<std::uint64_t> s;
-    for (std::size_t a = 0; a < angles.size(); ++a)
-      for (int i = 0; i < pp.trials; ++i) s.push_back(seeds.split());
-    for (std::size_t c = 0; c < cands.size(); ++c)
-      for (std::size_t a = 0; a < angles.size(); ++a)
-        for (int i = 0; i < pp.trials; ++i)
-          jobs.push_back({c, angles[a], i, s[a * static_cast<std::size_t>(pp.trials) + static_cast<std::size_t>(i)]});
+  // One protocol job per candidate, the same trial seeds for each (run_protocol_jobs seeds every
+  // job from pp.seed, as `gaitswarm eval --seed` does), on o.workers own simulators; a simulator
+  // that dies is restarted there.
+  std::vector<ProtocolJob> jobs;
+  for (const Candidate& c : cands) {
+    ProtocolJob job;
+    job.label = c.is_base ? std::string("base") : "candidate " + std::to_string(c.rank);
+    job.walk = c.walk;
+    job.params = pp;
+    jobs.push_back(std::move(job));
   }
+  const int total = static_cast<int>(cands.size()) * o.trials * angles;
   log->info("validating {} candidates of {}: {} {} trials each on {} simulators", cands.size(), stage_dir.string(),
-            o.trials * static_cast<int>(angles.size()), o.protocol == fitness::Protocol::Straight ? "straight" : "turn",
-            o.workers);
-  std::mutex mu;
-  std::size_t next = 0, done = 0;
-  std::string failure;
-  auto worker = [&]() {
-    try {
-      OwnSimulator sim(o.physics);
-      fitness::RunnerOptions ro =
-          fitness::make_runner_options(fc, base.robot_type, "127.0.0.1", sim.agent_port(), sim.monitor_port());
-      if (sw) ro.gait_switch = sw;
-      fitness::EpisodeRunner runner(ro);
-      for (;;) {
-        Job job;
-        {
-          std::lock_guard<std::mutex> lock(mu);
-          if (next >= jobs.size() || !failure.empty()) return;
-          job = jobs[next++];
-        }
-        fitness::TrialRecord rec;
-        rec.index = job.index;
-        rec.angle = job.angle;
-        rec.seed = job.seed;
-        rec.outcome = runner.run(cands[job.cand].walk, fitness::protocol_goal(pp, job.angle), fitness::protocol_start(pp), job.seed);
-        std::lock_guard<std::mutex> lock(mu);
-        if (!rec.outcome.ok() && (rec.outcome.error->kind == fitness::EpisodeErrorKind::Connection ||
-                                  rec.outcome.error->kind == fitness::EpisodeErrorKind::Timeout)) {
-          failure = rec.outcome.error->message;
-          return;
-        }
-        cands[job.cand].records.push_back(std::move(rec));
-        if (++done % 100 == 0 || done == jobs.size()) log->info("validation: {}/{} trials", done, jobs.size());
-      }
-    } catch (const std::exception& e) {
-      std::lock_guard<std::mutex> lock(mu);
-      if (failure.empty()) failure = e.what();
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int i = 0; i < std::max(1, o.workers); ++i) threads.emplace_back(worker);
-  for (auto& t : threads) t.join();
-  if (!failure.empty()) throw std::runtime_error("validation of " + stage_dir.string() + ": " + failure);
+            o.trials * angles, o.protocol == fitness::Protocol::Straight ? "straight" : "turn", o.workers);
+  const std::atomic<bool> never_stop{false};
+  int logged = 0;
+  run_protocol_jobs(jobs, (dir / "fitness/f1.json").string(), o.physics, o.workers, never_stop,
+                    [&](int done, int) {
+                      if (done / 100 > logged / 100 || (done == total && logged != total)) {
+                        log->info("validation: {}/{} trials", done, total);
+                        logged = done;
+                      }
+                    }, sw);
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (!jobs[i].complete || jobs[i].records.size() != static_cast<std::size_t>(o.trials * angles))
+      throw std::runtime_error("validation of " + stage_dir.string() + ": " + jobs[i].label +
+                               " did not finish its trials (no simulator could be started or reached)");
+    cands[i].records = std::move(jobs[i].records);
+  }
 
   nlohmann::json table_json = nlohmann::json::array();
   for (Candidate& c : cands) {
