@@ -138,6 +138,7 @@ struct World::Impl {
   /// The robot's hinge angles (dJointGetHingeAngle, blueprint hinge order), read from ODE at most
   /// once per revision: the effectors, the step and the perceptors all need them every cycle.
   const std::vector<double>& hinge_angles(const Robot& r) const {
+    if (fast() && r.fast.warm) return r.fast.angles;  // the stepper's own, which it wrote to ODE
     if (r.angles_rev != revision) {
       r.angles.resize(r.hinges.size());
       for (std::size_t i = 0; i < r.hinges.size(); ++i) r.angles[i] = dJointGetHingeAngle(r.hinges[i]);
@@ -192,6 +193,7 @@ struct World::Impl {
 
   void place(Robot& r, const Vector3d& pos, const Matrix3d& m) {
     ++revision;
+    r.fast.warm = false;
     const Vector3d p0 = to_eigen(dBodyGetPosition(r.bodies[0]));
     for (dBodyID b : r.bodies) {
       const Vector3d p = pos + m * (to_eigen(dBodyGetPosition(b)) - p0);
@@ -550,6 +552,7 @@ void World::set_ball(const Eigen::Vector3d& pos, const Eigen::Vector3d& vel) {
   dBodySetLinearVel(impl_->ball, vel.x(), vel.y(), vel.z());
   dBodySetAngularVel(impl_->ball, 0, 0, 0);
   dBodyEnable(impl_->ball);
+  if (impl_->ball_tree) impl_->ball_tree->warm = false;
 }
 
 long World::divergence_resets() const { return impl_->recoveries; }

@@ -68,6 +68,8 @@ Vector3d gyroscopic_torque(const Matrix3d& inertia, const Vector3d& w, double h)
 /// Per-step working data of one tree (kept between steps to avoid allocations).
 struct Work {
   FastTree* tree = nullptr;
+  const FastTree* owner = nullptr;  // whose state the arrays below hold after integrate
+  std::uint64_t stamp = 0;          // owner->stamp at that time
   int n = 0;       // bodies
   int dof = 0;     // 6 + hinges
   int offset = 0;  // first column in the island system
@@ -135,8 +137,9 @@ void resize(Work& w) {
   w.tau.setZero(w.dof);
 }
 
-/// Reads the tree's state from ODE and builds H, its factor and the free generalised force.
-void prepare(Work& w, const FastParams& prm) {
+/// Reads the tree's state (root pose and velocity, joint angles and rates) from ODE, with its
+/// kinematics.
+void read_state(Work& w) {
   FastTree& t = *w.tree;
   w.n = static_cast<int>(t.bodies.size());
   w.dof = 6 + w.n - 1;
@@ -155,7 +158,18 @@ void prepare(Work& w, const FastParams& prm) {
   }
   kinematics(w);
   velocities(w);
+}
 
+/// Takes the tree's state and builds H and the free generalised force.
+void prepare(Work& w, const FastParams& prm) {
+  FastTree& t = *w.tree;
+  if (t.warm && w.owner == &t && w.stamp == t.stamp) {
+    // What integrate() wrote to the bodies, with its kinematics, is still in w (ODE holds the
+    // same values up to its quaternion normalisation and the atan2 of its hinge angles).
+    w.tau.setZero(w.dof);
+  } else {
+    read_state(w);
+  }
   const double h = prm.step;
   // Spatial inertias at o, external wrenches, RNEA bias with zero joint accelerations.
   w.acc[0].setZero();
@@ -250,6 +264,12 @@ void integrate(Work& w, const FastParams& prm) {
     dBodySetForce(b, 0, 0, 0);
     dBodySetTorque(b, 0, 0, 0);
   }
+  FastTree& tw = *w.tree;
+  tw.angles.resize(static_cast<std::size_t>(w.n - 1));
+  for (int i = 1; i < w.n; ++i) tw.angles[static_cast<std::size_t>(i - 1)] = w.angle[static_cast<std::size_t>(i)];
+  tw.warm = true;
+  w.owner = &tw;
+  w.stamp = ++tw.stamp;
 }
 
 struct Rows {
@@ -650,6 +670,7 @@ void fast_step(const FastParams& prm, const std::vector<FastTree*>& trees, std::
         dBodyDisable(t.bodies[i]);
         t.disabled_by_us[i] = 1;
       }
+      t.warm = false;  // velocities zeroed here: read them back on waking
       continue;
     }
     for (std::size_t i = 0; i < t.bodies.size(); ++i) {

@@ -20,6 +20,7 @@
 #include <ode/ode.h>
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 namespace gaitswarm::sim::detail {
@@ -62,6 +63,12 @@ struct FastTree {
   /// Hinge angles of the current ODE state in hinge order (dJointGetHingeAngle values), if the
   /// owner already read them since the bodies last moved; null: fast_step reads them from ODE.
   const double* known_angles = nullptr;
+  /// The state the last fast_step wrote to the bodies is still theirs (nothing moved them since):
+  /// the next step takes it from the stepper's own copy instead of reading ODE back. The owner
+  /// clears it whenever it moves bodies itself (a placement, the divergence guard, the ball).
+  bool warm = false;
+  std::uint64_t stamp = 0;     ///< steps written, to match the stepper's copy
+  std::vector<double> angles;  ///< hinge angles in hinge order, rad, while warm
 };
 
 /// Builds a tree from ODE bodies in their zero pose (joint angles 0) and the hinges attaching
