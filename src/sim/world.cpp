@@ -235,6 +235,7 @@ struct World::Impl {
       dBodySetTorque(b, 0, 0, 0);
       dBodyEnable(b);
     }
+    std::fill(r.fast.sag.begin(), r.fast.sag.end(), Vector3d::Zero());  // the zero pose has none
     place_upright(r, r.last_good_pos, r.last_good_yaw);
     r.last_vel = Vector3d::Zero();
   }

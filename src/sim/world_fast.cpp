@@ -86,6 +86,9 @@ struct Work {
   Eigen::LLT<MatrixXd> llt;
   std::vector<Mat6> isp, ic;
   std::vector<Vec6> acc, force;
+  std::vector<Vector3d> f_ext;   // gravity + accumulated force per body, this step, N
+  std::vector<Vector3d> f_cont;  // contact force per body, this step, N
+  std::vector<Vector3d> f_sub;   // scratch: force on each subtree from its parent
 };
 
 int hinge_dof(int body) { return 5 + body; }
@@ -102,7 +105,7 @@ void kinematics(Work& w) {
     const auto iu = static_cast<std::size_t>(i);
     const auto p = static_cast<std::size_t>(t.parent[iu]);
     const FastHinge& hg = t.hinges[iu - 1];
-    const Vector3d anchor = w.x[p] + w.rot[p] * hg.anchor_parent;
+    const Vector3d anchor = w.x[p] + w.rot[p] * (hg.anchor_parent + t.sag[iu - 1]);
     w.q[iu] = w.q[p] * Quaterniond(Eigen::AngleAxisd(w.angle[iu], hg.axis));
     w.rot[iu] = w.q[iu].toRotationMatrix();
     w.x[iu] = anchor - w.rot[iu] * hg.anchor_child;
@@ -133,6 +136,9 @@ void resize(Work& w) {
   w.ic.resize(n);
   w.acc.resize(n);
   w.force.resize(n);
+  w.f_ext.resize(n);
+  w.f_cont.resize(n);
+  w.f_sub.resize(n);
   w.qd.resize(w.dof);
   w.tau.setZero(w.dof);
 }
@@ -192,6 +198,8 @@ void prepare(Work& w, const FastParams& prm) {
     const Vector3d vc = w.vel[iu].tail<3>() + om.cross(c);
     dBodyID b = t.bodies[iu];
     const Vector3d f_ext = v3(dBodyGetForce(b)) + Vector3d(0, 0, m * prm.gravity_z);
+    w.f_ext[iu] = f_ext;
+    w.f_cont[iu].setZero();
     // ODE's implicit gyroscopic torque is zero (to rounding) for a sphere's inertia c I: the
     // inverse of c (I - h [w]x) maps c w back to w. The 11 spheres of a NAO skip the 3 x 3 solve.
     const Vector3d n_ext = v3(dBodyGetTorque(b)) + (t.isotropic[iu] ? Vector3d::Zero() : gyroscopic_torque(iw, om, h));
@@ -230,6 +238,39 @@ void prepare(Work& w, const FastParams& prm) {
   w.tau = -bias;  // fudge-factor torques are added while the hinge rows are made
 }
 
+/// The joint sag recursion (FastTree::sag) with the forces of this step: each body's classical
+/// acceleration from its velocity before (w.vel) and after (w.qd, still in the old configuration,
+/// `corr` the root's spatial-to-classical term), minus its external and contact forces, summed
+/// over each hinge's subtree.
+void update_sag(Work& w, const FastParams& prm, const Vector3d& corr) {
+  FastTree& t = *w.tree;
+  const double h = prm.step;
+  const double gain = h * prm.world_cfm;
+  const double keep = 1.0 - prm.world_erp;
+  Vec6 vnew0 = w.qd.head<6>();
+  thread_local std::vector<Vec6> vnew;
+  vnew.resize(static_cast<std::size_t>(w.n));
+  vnew[0] = vnew0;
+  for (int i = 1; i < w.n; ++i) {
+    const auto iu = static_cast<std::size_t>(i);
+    vnew[iu] = vnew[static_cast<std::size_t>(t.parent[iu])] + w.s[iu] * w.qd[hinge_dof(i)];
+  }
+  for (int i = 0; i < w.n; ++i) {
+    const auto iu = static_cast<std::size_t>(i);
+    const Vector3d r = w.x[iu] - w.o;
+    const Vector3d v0 = w.vel[iu].tail<3>() + w.vel[iu].head<3>().cross(r);
+    const Vector3d v1 = vnew[iu].tail<3>() + vnew[iu].head<3>().cross(r) + corr;
+    w.f_sub[iu] = t.mass[iu] * (v1 - v0) / h - w.f_ext[iu] - w.f_cont[iu];
+  }
+  for (int i = w.n - 1; i >= 1; --i) {
+    const auto iu = static_cast<std::size_t>(i);
+    const auto p = static_cast<std::size_t>(t.parent[iu]);
+    w.f_sub[p] += w.f_sub[iu];
+    Vector3d& e = t.sag[iu - 1];
+    e = keep * e - gain * (w.rot[p].transpose() * w.f_sub[iu]);
+  }
+}
+
 /// Writes the new state (generalised velocity w.qd) back to ODE: integration as dxStepBody does
 /// for the root, joint angles advanced by h * rate, child poses and velocities from kinematics.
 void integrate(Work& w, const FastParams& prm) {
@@ -240,6 +281,7 @@ void integrate(Work& w, const FastParams& prm) {
   const Vector3d om = w.qd.segment<3>(0);
   // Classical acceleration of the root centre = spatial acceleration + w x v.
   const Vector3d v_new = w.qd.segment<3>(3) + h * w_old.cross(v_old);
+  if (prm.joint_sag && w.n > 1) update_sag(w, prm, h * w_old.cross(v_old));
   w.x[0] += h * v_new;
   // dWtoDQ: dq = 0.5 (0, w) q; q += h dq; normalise.
   const Quaterniond wq(0, om.x(), om.y(), om.z());
@@ -522,9 +564,15 @@ void step_island(Island& isl, const FastParams& prm, double world_cfm, double wo
     qd += h * (y * lambda);
   }
   for (const ContactRows& cr : crow) {
-    if (cr.c->feedback == nullptr) continue;
     Vector3d f(0, 0, 0);
     for (int k = 0; k < cr.count; ++k) f += cr.dir[k] * lambda[cr.first + k];
+    for (int side = 0; side < 2; ++side) {  // the force on b1, and its reaction on b2
+      const FastBodyRef* ref = ref_of(side == 0 ? cr.c->b1 : cr.c->b2);
+      if (ref == nullptr) continue;
+      for (Work* w : isl.works)
+        if (w->tree == ref->tree) w->f_cont[static_cast<std::size_t>(ref->index)] += side == 0 ? f : Vector3d(-f);
+    }
+    if (cr.c->feedback == nullptr) continue;
     cr.c->feedback->f1[0] = f.x();
     cr.c->feedback->f1[1] = f.y();
     cr.c->feedback->f1[2] = f.z();
@@ -591,6 +639,7 @@ void build_fast_tree(FastTree& tree, const std::vector<dBodyID>& bodies, const s
   }
   tree.steps_left.assign(n, dBodyGetAutoDisableSteps(bodies[0]));
   tree.disabled_by_us.assign(n, 0);
+  tree.sag.assign(n - 1, Eigen::Vector3d::Zero());
   tree.idle_steps = dBodyGetAutoDisableSteps(bodies[0]);
   const double lt = dBodyGetAutoDisableLinearThreshold(bodies[0]);
   const double at = dBodyGetAutoDisableAngularThreshold(bodies[0]);

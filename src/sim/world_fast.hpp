@@ -69,6 +69,12 @@ struct FastTree {
   bool warm = false;
   std::uint64_t stamp = 0;     ///< steps written, to match the stepper's copy
   std::vector<double> angles;  ///< hinge angles in hinge order, rad, while warm
+  /// Per hinge: how far the child's anchor sits from the parent's, parent frame, m. ODE's hinge
+  /// rows are soft (world CFM, ERP): a joint carrying force F settles F h CFM / ERP apart
+  /// (1e-6 m/N), which decides how the weight splits between feet and toes. Fast mode keeps
+  /// that sag as a state, e <- (1 - ERP) e - h CFM F, the same recursion as ODE's joint error,
+  /// with F the force the parent exerts on the child's subtree in the step.
+  std::vector<Eigen::Vector3d> sag;
 };
 
 /// Builds a tree from ODE bodies in their zero pose (joint angles 0) and the hinges attaching
@@ -96,6 +102,7 @@ struct FastParams {
   double world_erp = 0.2;       ///< ERP of contacts without soft ERP (dWorldSetERP)
   double surface_layer = 0.0;   ///< contact depth that is not corrected, m
   double max_correcting_vel = 1e300;  ///< contact correcting-velocity cap, m/s
+  bool joint_sag = true;        ///< model the soft hinge rows' positional sag (FastTree::sag)
 };
 
 /// Steps the trees one time step: auto-disable, islands (trees joined by contacts), joint-space

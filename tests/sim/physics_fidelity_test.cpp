@@ -86,8 +86,11 @@ TEST(PhysicsFidelity, FastModeMeetsTwiceExactToleranceWhereItClaimsTo) {
   // The traces on which docs/simulator.md states that Fast mode is within twice the exact
   // tolerances in every quantity (joints 2 deg, tilt 4 deg, FRP 20 % or 2 N with the same feet).
   for (const char* name : {"arms_swing", "head_sweep", "stand_idle", "stand_idle_type1", "stand_idle_type2",
-                           "stand_idle_type3", "trainer_move"}) {
-    const std::string t = std::string(GAITSWARM_FIXTURES_DIR) + "/traces/" + name + ".jsonl";
+                           "stand_idle_type3", "stand_idle_type4", "trainer_move"}) {
+    std::string t = GAITSWARM_FIXTURES_DIR;  // appended piecewise: GCC 12 warns (wrongly) on the + chain here
+    t += "/traces/";
+    t += name;
+    t += ".jsonl";
     SCOPED_TRACE(t);
     const TraceErrors e = compare(replay_trace(t, PhysicsMode::Fast));
     EXPECT_LE(e.joint_max_deg, 2.0);
