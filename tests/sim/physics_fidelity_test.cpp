@@ -100,6 +100,17 @@ TEST(PhysicsFidelity, FastModeMeetsTwiceExactToleranceWhereItClaimsTo) {
   }
 }
 
+// The joint sag of Fast mode (FastTree::sag): the type-4 robot stands on foot and toe boxes, a
+// statically indeterminate support whose load split follows ODE's soft hinge rows. With rigid
+// joints the split is 1.3 N off at rest (592 frames beyond the exact tolerance); with the sag
+// only the touchdown transient is.
+TEST(PhysicsFidelity, FastModeJointSagSplitsTheToeLoadAsTheRecording) {
+  const std::string t = std::string(GAITSWARM_FIXTURES_DIR) + "/traces/stand_idle_type4.jsonl";
+  const TraceErrors e = compare(replay_trace(t, PhysicsMode::Fast));
+  EXPECT_LE(e.frp_out_of_tol, 5) << "max |dfz| " << e.frp_max_abs << " N";
+  EXPECT_EQ(e.frp_presence_mismatch, 0);
+}
+
 TEST(PhysicsFidelity, RecordedFramesParse) {
   const auto traces = trace_files();
   ASSERT_FALSE(traces.empty());
