@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -17,8 +18,13 @@ extern char** environ;
 namespace gaitswarm::cli {
 
 OwnSimulator::OwnSimulator(const std::string& physics, std::chrono::seconds timeout) {
-  dir_ = std::filesystem::temp_directory_path() / ("gaitswarm-sim-" + std::to_string(::getpid()) + "-" +
-                                                   std::to_string(reinterpret_cast<std::uintptr_t>(this) & 0xffff));
+  // One directory per simulator of this process: a counter, not the object's address (two workers'
+  // simulators, allocated in their threads' malloc arenas, had the same low address bits and so
+  // shared a port file and log, and one's exit removed the other's files).
+  static std::atomic<unsigned> next{0};
+  dir_ = std::filesystem::temp_directory_path() /
+         ("gaitswarm-sim-" + std::to_string(::getpid()) + "-" + std::to_string(next.fetch_add(1)));
+  std::filesystem::remove_all(dir_);  // a stale one of an earlier process with this pid
   std::filesystem::create_directories(dir_);
   const auto port_file = dir_ / "ports.json";
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
