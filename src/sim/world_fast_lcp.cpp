@@ -194,6 +194,7 @@ int solve_velocity_lcp(const Eigen::MatrixXd& hm, const Eigen::VectorXd& p, cons
   auto assemble = [&] {
     k_mat = hm;
     rhs = p;
+    vals.resize(static_cast<std::size_t>(hm.rows()));  // a group has at most all the columns
     for (int g = 0; g < groups; ++g) {
       const int cb = at(pattern.col_begin, g);
       const int nc = at(pattern.col_begin, g + 1) - cb;
@@ -205,13 +206,17 @@ int solve_velocity_lcp(const Eigen::MatrixXd& hm, const Eigen::VectorXd& p, cons
         }
         x[i] = 0.0;
         const double d = h / cfm[i];
-        vals.resize(static_cast<std::size_t>(nc));
-        for (int q = 0; q < nc; ++q) vals[static_cast<std::size_t>(q)] = j(i, at(pattern.cols, cb + q));
+        const int* gc = pattern.cols.data() + cb;
+        double* jr = vals.data();
+        double* kd = k_mat.data();
+        const Eigen::Index ld = k_mat.rows();
+        for (int q = 0; q < nc; ++q) jr[q] = j(i, gc[q]);
         for (int q = 0; q < nc; ++q) {
-          const int cq = at(pattern.cols, cb + q);
-          const double dq = d * vals[static_cast<std::size_t>(q)];
+          const int cq = gc[q];
+          const double dq = d * jr[q];
           rhs[cq] += dq * c[i];
-          for (int r = q; r < nc; ++r) k_mat(at(pattern.cols, cb + r), cq) += dq * vals[static_cast<std::size_t>(r)];
+          double* kcol = kd + static_cast<Eigen::Index>(cq) * ld;
+          for (int r = q; r < nc; ++r) kcol[gc[r]] += dq * jr[r];
         }
       }
       add_fixed(g, rhs);
