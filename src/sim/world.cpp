@@ -479,10 +479,7 @@ void World::step() {
   dSpaceCollide(w.top, &w, &Impl::near_callback);
   if (w.fast()) {
     w.fast_trees.clear();
-    for (auto& [id, r] : w.robots) {
-      r.fast.known_angles = r.angles_rev == w.revision ? r.angles.data() : nullptr;
-      w.fast_trees.push_back(&r.fast);
-    }
+    for (auto& [id, r] : w.robots) w.fast_trees.push_back(&r.fast);
     if (w.ball_tree) w.fast_trees.push_back(w.ball_tree.get());
     const detail::FastParams fp{kStep, kGravity, kWorldCfm, dWorldGetERP(w.world), kSurfaceLayer, dInfinity};
     detail::fast_step(fp, w.fast_trees, w.fast_contacts);
@@ -491,10 +488,7 @@ void World::step() {
     dWorldStep(w.world, kStep);
   }
   ++w.revision;
-  for (auto& [id, r] : w.robots) {
-    r.fast.known_angles = nullptr;
-    w.read_feet(r);
-  }
+  for (auto& [id, r] : w.robots) w.read_feet(r);
   dJointGroupEmpty(w.contacts);
   ++w.steps;
 }

@@ -159,7 +159,7 @@ void read_state(Work& w) {
   w.qd.segment<3>(3) = v3(dBodyGetLinearVel(root));
   for (int i = 1; i < w.n; ++i) {
     dJointID j = t.hinges[static_cast<std::size_t>(i) - 1].joint;
-    w.angle[static_cast<std::size_t>(i)] = t.known_angles ? t.known_angles[i - 1] : dJointGetHingeAngle(j);
+    w.angle[static_cast<std::size_t>(i)] = dJointGetHingeAngle(j);
     w.qd[hinge_dof(i)] = dJointGetHingeAngleRate(j);
   }
   kinematics(w);

@@ -60,9 +60,6 @@ struct FastTree {
   int idle_steps = 10;
   double lin_threshold_sq = 1e-4;
   double ang_threshold_sq = 1e-4;
-  /// Hinge angles of the current ODE state in hinge order (dJointGetHingeAngle values), if the
-  /// owner already read them since the bodies last moved; null: fast_step reads them from ODE.
-  const double* known_angles = nullptr;
   /// The state the last fast_step wrote to the bodies is still theirs (nothing moved them since):
   /// the next step takes it from the stepper's own copy instead of reading ODE back. The owner
   /// clears it whenever it moves bodies itself (a placement, the divergence guard, the ball).

@@ -140,9 +140,7 @@ TEST(World, VelocityPersistsAndIsIgnoredAtAStop) {
 /// every later command was ignored: after a fall the robot kept a stuck ankle roll through every
 /// following episode.)
 void check_leaves_a_stop(PhysicsMode mode, nao::Joint joint, double beyond_deg, double stop_deg, double back_deg) {
-  WorldParams p;
-  p.physics = mode;
-  World w(p);
+  World w(WorldParams{.physics = mode});
   const int id = standing_robot(w);
   const auto k = static_cast<std::size_t>(nao::index(joint));
   auto drive = [&](double target_deg, int cycles) {
@@ -435,9 +433,7 @@ namespace {
 // commands leaves) must not reach ODE's collision pass, which aborts the process on it: the
 // guard puts the robot back upright at its last finite position, in both physics modes.
 void check_divergence_guard(PhysicsMode mode) {
-  WorldParams p;
-  p.physics = mode;
-  World w(p);
+  World w(WorldParams{.physics = mode});
   const int id = standing_robot(w);
   EXPECT_EQ(w.divergence_resets(), 0);
   w.translate_robot(id, {std::nan(""), 0.0, 0.4});
@@ -472,9 +468,7 @@ namespace {
 // a rigid move keeps them, the divergence guard's reset to the zero pose clears them at once, and
 // a joint driven across a step moves by its commanded rate.
 void check_angles_follow_the_state(PhysicsMode mode) {
-  WorldParams p;
-  p.physics = mode;
-  World w(p);
+  World w(WorldParams{.physics = mode});
   const int id = standing_robot(w);
   const auto arm = static_cast<std::size_t>(nao::index(nao::Joint::LShoulderPitch));
   w.set_joint_velocity(id, nao::Joint::LShoulderPitch, -2.0);
