@@ -3,6 +3,8 @@
 // --csv DIR, writes one CSV per trace and mode for bench/sim/plot_fidelity.sh.
 //
 // usage: gaitswarm_sim_fidelity_report [FIXTURES_DIR] [--csv DIR] [--exact | --fast]
+//                                      [--no-contact-drift]
+// --no-contact-drift turns off Fast mode's contact drift correction (to measure what it does).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -53,6 +55,7 @@ int main(int argc, char** argv) {
   fs::path dir = GAITSWARM_FIXTURES_DIR;
   std::optional<fs::path> csv;
   std::vector<PhysicsMode> modes{PhysicsMode::Exact, PhysicsMode::Fast};
+  bool contact_drift = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--csv" && i + 1 < argc)
@@ -61,6 +64,8 @@ int main(int argc, char** argv) {
       modes = {PhysicsMode::Exact};
     else if (a == "--fast")
       modes = {PhysicsMode::Fast};
+    else if (a == "--no-contact-drift")
+      contact_drift = false;
     else
       dir = a;
   }
@@ -73,7 +78,10 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& t : traces) {
     for (PhysicsMode mode : modes) {
-      const auto r = replay_trace(t.string(), mode);
+      WorldParams params;
+      params.physics = mode;
+      params.fast_contact_drift = contact_drift;
+      const auto r = replay_trace(t.string(), params);
       const auto e = compare(r);
       const char* m = mode == PhysicsMode::Exact ? "exact" : "fast";
       std::printf("| %s | %s | %.2f / %.3f | %d | %.2f | %.2f | %.2f | %d | %d | %.3f | %.2f | %s / %s | %.3f |\n",

@@ -32,4 +32,24 @@ plot "$f" using 1:10 with points pt 7 ps 0.6 title "recorded", "" using 1:11 wit
 unset multiplot
 GP
 done
+# Fast mode's contact drift correction on squat_open (docs/simulator.md "Contact drift").
+mkdir -p "$csv/with" "$csv/without"
+"$build/bench/sim/gaitswarm_sim_fidelity_report" ${2:+"$2"} --fast --csv "$csv/with" > /dev/null
+"$build/bench/sim/gaitswarm_sim_fidelity_report" ${2:+"$2"} --fast --no-contact-drift --csv "$csv/without" > /dev/null
+gnuplot <<GP
+set terminal pngcairo size 1200,500 font ",10" noenhanced
+set output "$root/docs/img/sim_fast_contact_drift.png"
+set datafile missing "nan"
+set multiplot layout 1,2 title "squat_open, fast mode: recording (points), without / with the contact drift correction"
+set xlabel "frame (0.02 s)"; set xrange [50:*]
+set ylabel "deg"; set title "torso tilt from ACC"; set yrange [0:14]
+plot "$csv/with/squat_open_fast.csv" using 1:4 with points pt 7 ps 0.4 title "recorded", \
+     "$csv/without/squat_open_fast.csv" using 1:5 with lines lw 1.5 title "fast, no correction", \
+     "$csv/with/squat_open_fast.csv" using 1:5 with lines lw 1.5 title "fast"
+set ylabel "N"; set title "FRP rf fz"; set yrange [20.5:24]
+plot "$csv/with/squat_open_fast.csv" using 1:6 with points pt 7 ps 0.4 title "recorded", \
+     "$csv/without/squat_open_fast.csv" using 1:7 with lines lw 1.5 title "fast, no correction", \
+     "$csv/with/squat_open_fast.csv" using 1:7 with lines lw 1.5 title "fast"
+unset multiplot
+GP
 echo "plots written to docs/img/sim_*.png"

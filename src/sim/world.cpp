@@ -481,7 +481,8 @@ void World::step() {
     w.fast_trees.clear();
     for (auto& [id, r] : w.robots) w.fast_trees.push_back(&r.fast);
     if (w.ball_tree) w.fast_trees.push_back(w.ball_tree.get());
-    const detail::FastParams fp{kStep, kGravity, kWorldCfm, dWorldGetERP(w.world), kSurfaceLayer, dInfinity};
+    detail::FastParams fp{kStep, kGravity, kWorldCfm, dWorldGetERP(w.world), kSurfaceLayer, dInfinity};
+    fp.contact_drift = w.params.fast_contact_drift;
     detail::fast_step(fp, w.fast_trees, w.fast_contacts);
     w.fast_contacts.clear();
   } else {

@@ -175,6 +175,8 @@ void prepare(Work& w, const FastParams& prm) {
     w.tau.setZero(w.dof);
   } else {
     read_state(w);
+    std::fill(t.drift_pos.begin(), t.drift_pos.end(), Vector3d::Zero());  // moved from outside
+    std::fill(t.drift_rot.begin(), t.drift_rot.end(), Vector3d::Zero());
   }
   const double h = prm.step;
   // Spatial inertias at o, external wrenches, RNEA bias with zero joint accelerations.
@@ -239,22 +241,14 @@ void prepare(Work& w, const FastParams& prm) {
 }
 
 /// The joint sag recursion (FastTree::sag) with the forces of this step: each body's classical
-/// acceleration from its velocity before (w.vel) and after (w.qd, still in the old configuration,
+/// acceleration from its velocity before (w.vel) and after (`vnew`: w.qd in the old configuration,
 /// `corr` the root's spatial-to-classical term), minus its external and contact forces, summed
 /// over each hinge's subtree.
-void update_sag(Work& w, const FastParams& prm, const Vector3d& corr) {
+void update_sag(Work& w, const FastParams& prm, const std::vector<Vec6>& vnew, const Vector3d& corr) {
   FastTree& t = *w.tree;
   const double h = prm.step;
   const double gain = h * prm.world_cfm;
   const double keep = 1.0 - prm.world_erp;
-  Vec6 vnew0 = w.qd.head<6>();
-  thread_local std::vector<Vec6> vnew;
-  vnew.resize(static_cast<std::size_t>(w.n));
-  vnew[0] = vnew0;
-  for (int i = 1; i < w.n; ++i) {
-    const auto iu = static_cast<std::size_t>(i);
-    vnew[iu] = vnew[static_cast<std::size_t>(t.parent[iu])] + w.s[iu] * w.qd[hinge_dof(i)];
-  }
   for (int i = 0; i < w.n; ++i) {
     const auto iu = static_cast<std::size_t>(i);
     const Vector3d r = w.x[iu] - w.o;
@@ -281,7 +275,39 @@ void integrate(Work& w, const FastParams& prm) {
   const Vector3d om = w.qd.segment<3>(0);
   // Classical acceleration of the root centre = spatial acceleration + w x v.
   const Vector3d v_new = w.qd.segment<3>(3) + h * w_old.cross(v_old);
-  if (prm.joint_sag && w.n > 1) update_sag(w, prm, h * w_old.cross(v_old));
+  // New spatial velocities in the old configuration (what the rows constrained).
+  thread_local std::vector<Vec6> vnew;
+  vnew.resize(static_cast<std::size_t>(w.n));
+  vnew[0] = w.qd.head<6>();
+  for (int i = 1; i < w.n; ++i) {
+    const auto iu = static_cast<std::size_t>(i);
+    vnew[iu] = vnew[static_cast<std::size_t>(t.parent[iu])] + w.s[iu] * w.qd[hinge_dof(i)];
+  }
+  FastTree& tw = *w.tree;
+  thread_local std::vector<Vector3d> old_sag;
+  if (prm.contact_drift) old_sag = tw.sag;
+  if (prm.joint_sag && w.n > 1) update_sag(w, prm, vnew, h * w_old.cross(v_old));
+  // Where each held body would be if it moved by its own new velocity, integrated as the root
+  // is (and as dxStepBody moves every body); the root itself gets exactly that, so no drift.
+  thread_local std::vector<Vector3d> pred_x;
+  thread_local std::vector<Quaterniond> pred_q;
+  pred_x.resize(static_cast<std::size_t>(w.n));
+  pred_q.resize(static_cast<std::size_t>(w.n));
+  for (int i = 0; i < w.n; ++i) {
+    const auto iu = static_cast<std::size_t>(i);
+    tw.drift_pos[iu].setZero();
+    tw.drift_rot[iu].setZero();
+    if (!prm.contact_drift || w.f_cont[iu].squaredNorm() == 0.0) continue;
+    const Vector3d r = w.x[iu] - w.o;
+    const Vector3d om_old = w.vel[iu].head<3>();
+    const Vector3d om_new = vnew[iu].head<3>();
+    const Vector3d v0 = w.vel[iu].tail<3>() + om_old.cross(r);
+    const Vector3d v1 = vnew[iu].tail<3>() + om_new.cross(r) + h * om_old.cross(v0);
+    pred_x[iu] = w.x[iu] + h * v1;
+    Quaterniond q = w.q[iu];
+    q.coeffs() += 0.5 * h * (Quaterniond(0, om_new.x(), om_new.y(), om_new.z()) * w.q[iu]).coeffs();
+    pred_q[iu] = q.normalized();
+  }
   w.x[0] += h * v_new;
   // dWtoDQ: dq = 0.5 (0, w) q; q += h dq; normalise.
   const Quaterniond wq(0, om.x(), om.y(), om.z());
@@ -295,6 +321,21 @@ void integrate(Work& w, const FastParams& prm) {
   velocities(w);
   for (int i = 0; i < w.n; ++i) {
     const auto iu = static_cast<std::size_t>(i);
+    if (!prm.contact_drift || w.f_cont[iu].squaredNorm() == 0.0) continue;
+    // The sag's change moved the body on purpose (compliance, not drift): not counted.
+    Vector3d sagged(0, 0, 0);
+    for (int k = i; k >= 1; k = t.parent[static_cast<std::size_t>(k)]) {
+      const auto ku = static_cast<std::size_t>(k);
+      sagged += w.rot[static_cast<std::size_t>(t.parent[ku])] * (tw.sag[ku - 1] - old_sag[ku - 1]);
+    }
+    tw.drift_pos[iu] = w.x[iu] - pred_x[iu] - sagged;
+    // The rotation beyond it, world frame (small: a rotation vector from the vector part).
+    Quaterniond rel = w.q[iu] * pred_q[iu].conjugate();
+    if (rel.w() < 0) rel.coeffs() = -rel.coeffs();
+    tw.drift_rot[iu] = 2.0 * rel.vec();
+  }
+  for (int i = 0; i < w.n; ++i) {
+    const auto iu = static_cast<std::size_t>(i);
     dBodyID b = t.bodies[iu];
     const dQuaternion qq{w.q[iu].w(), w.q[iu].x(), w.q[iu].y(), w.q[iu].z()};
     dBodySetPosition(b, w.x[iu].x(), w.x[iu].y(), w.x[iu].z());
@@ -306,7 +347,6 @@ void integrate(Work& w, const FastParams& prm) {
     dBodySetForce(b, 0, 0, 0);
     dBodySetTorque(b, 0, 0, 0);
   }
-  FastTree& tw = *w.tree;
   tw.angles.resize(static_cast<std::size_t>(w.n - 1));
   for (int i = 1; i < w.n; ++i) tw.angles[static_cast<std::size_t>(i - 1)] = w.angle[static_cast<std::size_t>(i)];
   tw.warm = true;
@@ -477,6 +517,16 @@ void step_island(Island& isl, const FastParams& prm, double world_cfm, double wo
       if (r1 != nullptr && w->tree == r1->tree) w1 = w;
       if (r2 != nullptr && w->tree == r2->tree) w2 = w;
     }
+    // The held bodies' integration drift at this point (FastTree::drift_pos), to be taken back.
+    Vector3d drift(0, 0, 0);
+    if (prm.contact_drift) {
+      auto at_point = [&](const Work* w, const FastBodyRef* ref) -> Vector3d {
+        const auto i = static_cast<std::size_t>(ref->index);
+        return ref->tree->drift_pos[i] + ref->tree->drift_rot[i].cross(p - w->x[i]);
+      };
+      if (w1 != nullptr) drift += at_point(w1, r1);
+      if (w2 != nullptr) drift -= at_point(w2, r2);
+    }
     ContactRows cr{fc, rows.m, 1 + friction_rows(s), {n, t1, t2}};
     // The contact's rows touch the root coordinates and the hinges up the chain of each body.
     auto add_chain = [&](const Work* w, int body) {
@@ -511,11 +561,12 @@ void step_island(Island& isl, const FastParams& prm, double world_cfm, double wo
             outgoing += rows.j.row(r).segment(w->offset, w->dof).dot(w->qd);
           if (-outgoing > s.bounce_vel) c = std::max(c, s.bounce * -outgoing);
         }
-        rows.c[r] = c;
+        rows.c[r] = c - n.dot(drift) / h;
         rows.cfm[r] = (s.mode & dContactSoftCFM) != 0 ? s.soft_cfm : world_cfm;
         rows.lo[r] = 0;
         rows.hi[r] = dInfinity;
       } else {
+        rows.c[r] = -dirs[d].dot(drift) / h;
         const bool slip = (s.mode & (d == 1 ? dContactSlip1 : dContactSlip2)) != 0;
         rows.cfm[r] = slip ? (d == 1 ? s.slip1 : s.slip2) : world_cfm;
         const double mu = d == 1 ? s.mu : mu2;
@@ -640,6 +691,8 @@ void build_fast_tree(FastTree& tree, const std::vector<dBodyID>& bodies, const s
   tree.steps_left.assign(n, dBodyGetAutoDisableSteps(bodies[0]));
   tree.disabled_by_us.assign(n, 0);
   tree.sag.assign(n - 1, Eigen::Vector3d::Zero());
+  tree.drift_pos.assign(n, Eigen::Vector3d::Zero());
+  tree.drift_rot.assign(n, Eigen::Vector3d::Zero());
   tree.idle_steps = dBodyGetAutoDisableSteps(bodies[0]);
   const double lt = dBodyGetAutoDisableLinearThreshold(bodies[0]);
   const double at = dBodyGetAutoDisableAngularThreshold(bodies[0]);

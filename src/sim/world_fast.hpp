@@ -72,6 +72,13 @@ struct FastTree {
   /// that sag as a state, e <- (1 - ERP) e - h CFM F, the same recursion as ODE's joint error,
   /// with F the force the parent exerts on the child's subtree in the step.
   std::vector<Eigen::Vector3d> sag;
+  /// Per body held by contacts in the last step: how far the step's integration moved it beyond
+  /// what its new velocity says (centre, m; rotation vector, rad). Advancing the joint angles by h
+  /// times their rates moves a body along the arc those rates sweep, so a foot that the contact
+  /// rows hold still at the velocity level creeps by O(h^2 rate^2) per step; ODE's maximal
+  /// coordinates move each body by its own velocity and leave that error in the joints. The next
+  /// step's contact rows take it back (FastParams::contact_drift). Zero after a cold start.
+  std::vector<Eigen::Vector3d> drift_pos, drift_rot;
 };
 
 /// Builds a tree from ODE bodies in their zero pose (joint angles 0) and the hinges attaching
@@ -100,6 +107,7 @@ struct FastParams {
   double surface_layer = 0.0;   ///< contact depth that is not corrected, m
   double max_correcting_vel = 1e300;  ///< contact correcting-velocity cap, m/s
   bool joint_sag = true;        ///< model the soft hinge rows' positional sag (FastTree::sag)
+  bool contact_drift = true;    ///< contact rows take back held bodies' drift (FastTree::drift_pos)
 };
 
 /// Steps the trees one time step: auto-disable, islands (trees joined by contacts), joint-space

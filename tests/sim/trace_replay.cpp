@@ -169,12 +169,10 @@ FrameValues sense_values(const World& w, int robot) {
   return v;
 }
 
-ReplayResult replay_trace(const std::string& path, PhysicsMode mode) {
+ReplayResult replay_trace(const std::string& path, const WorldParams& params) {
   ReplayResult r;
   r.records = load_trace(path);
   r.robot_type = scene_type(r.records.front().sent);
-  WorldParams params;
-  params.physics = mode;
   World w(params);
   const int robot = w.add_robot(r.robot_type);
   w.step();  // the step of the cycle that imported the robot; frame 0 follows the next one

@@ -73,7 +73,12 @@ struct ReplayResult {
 };
 
 /// Replays a trace closed-loop-free: the recorded `sent` strings are what is applied.
-ReplayResult replay_trace(const std::string& path, PhysicsMode mode);
+ReplayResult replay_trace(const std::string& path, const WorldParams& params);
+inline ReplayResult replay_trace(const std::string& path, PhysicsMode mode) {
+  WorldParams params;
+  params.physics = mode;
+  return replay_trace(path, params);
+}
 
 /// Per-trace error summary (see docs/simulator.md "Fidelity").
 struct TraceErrors {

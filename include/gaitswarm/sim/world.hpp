@@ -38,6 +38,9 @@ enum class PhysicsMode {
 struct WorldParams {
   PhysicsMode physics = PhysicsMode::Exact;
   bool with_ball = true;
+  /// Fast mode only: contact rows take back the integration drift of the bodies they hold
+  /// (docs/simulator.md "Contact drift"). Off only to measure what it does.
+  bool fast_contact_drift = true;
 };
 
 /// Force resistance perceptor reading of one foot (or toe) box, in that box's body frame.
