@@ -44,6 +44,14 @@ Matrix3d to_eigen_rot(const dReal* r) {  // ODE dMatrix3 is 3x4 row-major
   return m;
 }
 
+/// Body frame -> world.
+Eigen::Isometry3d pose_of(dBodyID b) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = to_eigen_rot(dBodyGetRotation(b));
+  pose.translation() = to_eigen(dBodyGetPosition(b));
+  return pose;
+}
+
 void set_rotation(dBodyID b, const Matrix3d& m) {
   dMatrix3 r{m(0, 0), m(0, 1), m(0, 2), 0, m(1, 0), m(1, 1), m(1, 2), 0, m(2, 0), m(2, 1), m(2, 2), 0};
   dBodySetRotation(b, r);
@@ -503,36 +511,23 @@ RobotSense World::sense(int id) const {
     s.joint_angle[j] = hi < 0 ? 0.0 : angles[static_cast<std::size_t>(hi)];
   }
   dBodyID torso = r.bodies[0];
-  const Matrix3d rot = to_eigen_rot(dBodyGetRotation(torso));
-  s.gyro = rot.transpose() * to_eigen(dBodyGetAngularVel(torso));
+  s.torso = pose_of(torso);
+  s.gyro = s.torso.linear().transpose() * to_eigen(dBodyGetAngularVel(torso));
   s.acc = r.acc;
   for (std::size_t f = 0; f < 4; ++f) s.feet[f] = r.feet[f].reading;
-  s.torso.linear() = rot;
-  s.torso.translation() = to_eigen(dBodyGetPosition(torso));
-  dBodyID head = r.bodies[static_cast<std::size_t>(r.bp->part_index("head"))];
-  s.head.linear() = to_eigen_rot(dBodyGetRotation(head));
-  s.head.translation() = to_eigen(dBodyGetPosition(head));
+  s.head = pose_of(r.bodies[static_cast<std::size_t>(r.bp->part_index("head"))]);
   s.resting = std::none_of(r.bodies.begin(), r.bodies.end(), [](dBodyID b) { return dBodyIsEnabled(b) != 0; });
   return s;
 }
 
-Eigen::Isometry3d World::torso_pose(int id) const {
-  dBodyID torso = impl_->robot(id).bodies[0];
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = to_eigen_rot(dBodyGetRotation(torso));
-  pose.translation() = to_eigen(dBodyGetPosition(torso));
-  return pose;
-}
+Eigen::Isometry3d World::torso_pose(int id) const { return pose_of(impl_->robot(id).bodies[0]); }
 
 std::vector<BodyPose> World::body_poses(int id) const {
   const auto& r = impl_->robot(id);
   std::vector<BodyPose> out;
   out.reserve(r.bodies.size());
   for (std::size_t i = 0; i < r.bodies.size(); ++i) {
-    BodyPose p{std::string(r.bp->parts[i].name), Eigen::Isometry3d::Identity()};
-    p.pose.linear() = to_eigen_rot(dBodyGetRotation(r.bodies[i]));
-    p.pose.translation() = to_eigen(dBodyGetPosition(r.bodies[i]));
-    out.push_back(std::move(p));
+    out.push_back({std::string(r.bp->parts[i].name), pose_of(r.bodies[i])});
   }
   return out;
 }
