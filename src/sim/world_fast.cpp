@@ -284,9 +284,10 @@ void integrate(Work& w, const FastParams& prm) {
     vnew[iu] = vnew[static_cast<std::size_t>(t.parent[iu])] + w.s[iu] * w.qd[hinge_dof(i)];
   }
   FastTree& tw = *w.tree;
+  const bool sagging = prm.joint_sag && w.n > 1;
   thread_local std::vector<Vector3d> old_sag;
-  if (prm.contact_drift) old_sag = tw.sag;
-  if (prm.joint_sag && w.n > 1) update_sag(w, prm, vnew, h * w_old.cross(v_old));
+  if (prm.contact_drift && sagging) old_sag = tw.sag;
+  if (sagging) update_sag(w, prm, vnew, h * w_old.cross(v_old));
   // Where each held body would be if it moved by its own new velocity, integrated as the root
   // is (and as dxStepBody moves every body); the root itself gets exactly that, so no drift.
   thread_local std::vector<Vector3d> pred_x;
@@ -324,7 +325,7 @@ void integrate(Work& w, const FastParams& prm) {
     if (!prm.contact_drift || w.f_cont[iu].squaredNorm() == 0.0) continue;
     // The sag's change moved the body on purpose (compliance, not drift): not counted.
     Vector3d sagged(0, 0, 0);
-    for (int k = i; k >= 1; k = t.parent[static_cast<std::size_t>(k)]) {
+    for (int k = sagging ? i : 0; k >= 1; k = t.parent[static_cast<std::size_t>(k)]) {
       const auto ku = static_cast<std::size_t>(k);
       sagged += w.rot[static_cast<std::size_t>(t.parent[ku])] * (tw.sag[ku - 1] - old_sag[ku - 1]);
     }
