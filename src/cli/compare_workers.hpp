@@ -83,7 +83,7 @@ struct ProtocolJob {
 /// config, every job's trials seeded from its params.seed. `progress(done, total)` is called on the
 /// calling thread. A worker whose simulator is lost restarts it; one that cannot start one stops.
 /// Stops early when `stop` is set (jobs left incomplete). With `gait_switch`, every episode blends
-/// to its straight set on straight stretches (`gaitswarm eval --switch-from`).
+/// to its straight set on straight stretches (`gaitswarm eval --straight-params`).
 void run_protocol_jobs(std::vector<ProtocolJob>& jobs, const std::string& fitness_file, const std::string& physics,
                        int workers, const std::atomic<bool>& stop, const std::function<void(int, int)>& progress,
                        const std::optional<fitness::GaitSwitch>& gait_switch = std::nullopt);

@@ -53,6 +53,9 @@ Vec6 wrench_at(const Vector3d& c, const Vector3d& f, const Vector3d& n) {
   return r;
 }
 
+/// Classical velocity of the body point at o + r, from the body's spatial velocity v at o.
+Vector3d point_velocity(const Vec6& v, const Vector3d& r) { return v.tail<3>() + v.head<3>().cross(r); }
+
 /// ODE's implicit gyroscopic torque (step.cpp, Lacoursiere 2006) for world inertia I.
 Vector3d gyroscopic_torque(const Matrix3d& inertia, const Vector3d& w, double h) {
   const Vector3d l = inertia * w;
@@ -197,7 +200,7 @@ void prepare(Work& w, const FastParams& prm) {
       w.acc[iu] = w.acc[p] + cross_motion(w.vel[iu], w.s[iu]) * w.qd[hinge_dof(i)];
     }
     const Vector3d om = w.vel[iu].head<3>();
-    const Vector3d vc = w.vel[iu].tail<3>() + om.cross(c);
+    const Vector3d vc = point_velocity(w.vel[iu], c);
     dBodyID b = t.bodies[iu];
     const Vector3d f_ext = v3(dBodyGetForce(b)) + Vector3d(0, 0, m * prm.gravity_z);
     w.f_ext[iu] = f_ext;
@@ -252,8 +255,8 @@ void update_sag(Work& w, const FastParams& prm, const std::vector<Vec6>& vnew, c
   for (int i = 0; i < w.n; ++i) {
     const auto iu = static_cast<std::size_t>(i);
     const Vector3d r = w.x[iu] - w.o;
-    const Vector3d v0 = w.vel[iu].tail<3>() + w.vel[iu].head<3>().cross(r);
-    const Vector3d v1 = vnew[iu].tail<3>() + vnew[iu].head<3>().cross(r) + corr;
+    const Vector3d v0 = point_velocity(w.vel[iu], r);
+    const Vector3d v1 = point_velocity(vnew[iu], r) + corr;
     w.f_sub[iu] = t.mass[iu] * (v1 - v0) / h - w.f_ext[iu] - w.f_cont[iu];
   }
   for (int i = w.n - 1; i >= 1; --i) {
@@ -302,8 +305,8 @@ void integrate(Work& w, const FastParams& prm) {
     const Vector3d r = w.x[iu] - w.o;
     const Vector3d om_old = w.vel[iu].head<3>();
     const Vector3d om_new = vnew[iu].head<3>();
-    const Vector3d v0 = w.vel[iu].tail<3>() + om_old.cross(r);
-    const Vector3d v1 = vnew[iu].tail<3>() + om_new.cross(r) + h * om_old.cross(v0);
+    const Vector3d v0 = point_velocity(w.vel[iu], r);
+    const Vector3d v1 = point_velocity(vnew[iu], r) + h * om_old.cross(v0);
     pred_x[iu] = w.x[iu] + h * v1;
     Quaterniond q = w.q[iu];
     q.coeffs() += 0.5 * h * (Quaterniond(0, om_new.x(), om_new.y(), om_new.z()) * w.q[iu]).coeffs();
@@ -342,7 +345,7 @@ void integrate(Work& w, const FastParams& prm) {
     dBodySetPosition(b, w.x[iu].x(), w.x[iu].y(), w.x[iu].z());
     dBodySetQuaternion(b, qq);
     const Vector3d wi = w.vel[iu].head<3>();
-    const Vector3d vi = w.vel[iu].tail<3>() + wi.cross(w.x[iu] - w.o);
+    const Vector3d vi = point_velocity(w.vel[iu], w.x[iu] - w.o);
     dBodySetLinearVel(b, vi.x(), vi.y(), vi.z());
     dBodySetAngularVel(b, wi.x(), wi.y(), wi.z());
     dBodySetForce(b, 0, 0, 0);
@@ -498,6 +501,7 @@ void step_island(Island& isl, const FastParams& prm, double world_cfm, double wo
     int first;
     int count;
     Vector3d dir[3];
+    Work* work[2];  // the trees of b1 and b2 in this island (null: static geometry)
   };
   thread_local std::vector<ContactRows> crow;
   crow.clear();
@@ -512,8 +516,8 @@ void step_island(Island& isl, const FastParams& prm, double world_cfm, double wo
     t2 = v3(a2);
     const FastBodyRef* r1 = ref_of(fc->b1);
     const FastBodyRef* r2 = ref_of(fc->b2);
-    const Work* w1 = nullptr;
-    const Work* w2 = nullptr;
+    Work* w1 = nullptr;
+    Work* w2 = nullptr;
     for (Work* w : isl.works) {
       if (r1 != nullptr && w->tree == r1->tree) w1 = w;
       if (r2 != nullptr && w->tree == r2->tree) w2 = w;
@@ -528,7 +532,7 @@ void step_island(Island& isl, const FastParams& prm, double world_cfm, double wo
       if (w1 != nullptr) drift += at_point(w1, r1);
       if (w2 != nullptr) drift -= at_point(w2, r2);
     }
-    ContactRows cr{fc, rows.m, 1 + friction_rows(s), {n, t1, t2}};
+    ContactRows cr{fc, rows.m, 1 + friction_rows(s), {n, t1, t2}, {w1, w2}};
     // The contact's rows touch the root coordinates and the hinges up the chain of each body.
     auto add_chain = [&](const Work* w, int body) {
       std::vector<int>& pc = rows.pattern.cols;
@@ -619,10 +623,9 @@ void step_island(Island& isl, const FastParams& prm, double world_cfm, double wo
     Vector3d f(0, 0, 0);
     for (int k = 0; k < cr.count; ++k) f += cr.dir[k] * lambda[cr.first + k];
     for (int side = 0; side < 2; ++side) {  // the force on b1, and its reaction on b2
+      if (cr.work[side] == nullptr) continue;
       const FastBodyRef* ref = ref_of(side == 0 ? cr.c->b1 : cr.c->b2);
-      if (ref == nullptr) continue;
-      for (Work* w : isl.works)
-        if (w->tree == ref->tree) w->f_cont[static_cast<std::size_t>(ref->index)] += side == 0 ? f : Vector3d(-f);
+      cr.work[side]->f_cont[static_cast<std::size_t>(ref->index)] += side == 0 ? f : Vector3d(-f);
     }
     if (cr.c->feedback == nullptr) continue;
     cr.c->feedback->f1[0] = f.x();

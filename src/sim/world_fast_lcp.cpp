@@ -222,15 +222,20 @@ int solve_velocity_lcp(const Eigen::MatrixXd& hm, const Eigen::VectorXd& p, cons
       add_fixed(g, rhs);
     }
   };
-  for (int it = 0; it < max_iterations; ++it) {
-    assemble();
+  // v = K^-1 rhs for the K that `fill` puts in k_mat: positive definite in exact arithmetic; a
+  // rounding breakdown of L^T L (which overwrites k_mat) goes to Eigen's LDLT of a fresh copy.
+  auto solve = [&](const auto& fill) {
+    fill();
     if (ltl_in_place(k_mat)) {
       v = rhs;
       ltl_solve(k_mat, v);
-    } else {  // positive definite in exact arithmetic; a rounding breakdown goes to Eigen's LDLT
-      assemble();
+    } else {
+      fill();
       v = k_mat.selfadjointView<Eigen::Lower>().ldlt().solve(rhs);
     }
+  };
+  for (int it = 0; it < max_iterations; ++it) {
+    solve(assemble);
     for (int g = 0; g < groups; ++g) {
       for (int i = at(pattern.row_begin, g); i < at(pattern.row_begin, g + 1); ++i) {
         double jv = 0;
@@ -251,13 +256,7 @@ int solve_velocity_lcp(const Eigen::MatrixXd& hm, const Eigen::VectorXd& p, cons
   for (int i = 0; i < m; ++i) x[i] = std::fmin(std::fmax(x[i], lo[i]), hi[i]);
   rhs = p;
   for (int g = 0; g < groups; ++g) add_fixed(g, rhs);
-  k_mat = hm;
-  if (ltl_in_place(k_mat)) {
-    v = rhs;
-    ltl_solve(k_mat, v);
-  } else {
-    v = hm.selfadjointView<Eigen::Lower>().ldlt().solve(rhs);
-  }
+  solve([&] { k_mat = hm; });
   return -1;
 }
 
