@@ -149,7 +149,7 @@ int run_walk(const WalkOptions& o) {
     const double yaw = heading.update(sensors.time, sensors.gyro.z(), sensors.torso_yaw);
     if (sensors.torso_position) last_pos = sensors.torso_position->head<2>();
     if (k == 0) start_time = sensors.time;
-    const double t = sensors.time - start_time;
+    const double t = we::elapsed_time(start_time, sensors.time);
     we::WalkRequest req;
     if (t >= settle && stop_at < 0) {
       if (!start_pos && last_pos) start_pos = last_pos;

@@ -74,22 +74,33 @@ std::error_code Connection::connect_once() {
   append_command(msg, SceneCommand::for_type(opt_.robot_type), opt_.robot_type);
   if (auto ec = ch.write_frame(msg, opt_.connect_timeout)) return fail(ec, "sending scene");
 
-  // 2. First sense frame. In sync mode the server only runs a cycle once the built robot's
-  //    (syn) arrived, so re-send (syn) every poke_interval until the frame comes.
+  // 2. First sense frame. In sync mode rcssserver3d only runs a cycle once the built robot's
+  //    (syn) arrived, so re-send (syn) every poke_interval until the frame comes. The first poke
+  //    waits one interval: a server that sends the first frame unasked (`gaitswarm sim`) takes a
+  //    poke that crosses that frame as the reply to it and runs one more cycle, which would leave
+  //    a frame queued for the whole session (two cycles of command delay instead of one).
   const auto deadline = Clock::now() + opt_.read_timeout;
   std::string_view frame;
+  int pokes = 0;
   for (;;) {
-    if (opt_.sync_mode) {
-      if (auto ec = ch.write_frame("(syn)", opt_.connect_timeout)) return fail(ec, "poking (syn)");
-    }
     const auto left = std::chrono::duration_cast<milliseconds>(deadline - Clock::now());
     if (left.count() <= 0) return fail(make_error_code(Errc::timeout), "waiting for the first sense frame");
     const milliseconds wait = opt_.sync_mode ? std::min(left, opt_.poke_interval) : left;
     const std::error_code ec = ch.read_frame(frame, wait);
     if (!ec) break;
     if (ec != Errc::timeout) return fail(ec, "waiting for the first sense frame");
+    if (opt_.sync_mode) {
+      if (auto ec2 = ch.write_frame("(syn)", opt_.connect_timeout)) return fail(ec2, "poking (syn)");
+      ++pokes;
+    }
   }
   if (auto ec = receive_frame_text(frame, last_perception_)) return ec;
+  //    A poke may still have crossed the frame: the frame it makes comes within a server cycle.
+  //    Read such frames now, unanswered, so that the reply below answers the newest one.
+  if (pokes > 0) {
+    while (!ch.read_frame(frame, opt_.poke_grace))
+      if (auto ec = receive_frame_text(frame, last_perception_)) return ec;
+  }
 
   // 3. init, then wait until the GS reports the uniform (the robot is placed in that frame).
   msg.clear();

@@ -5,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "gaitswarm/walk_engine/clock.hpp"
+
 namespace gaitswarm::walk_engine {
 
 double wrap_angle(double a) { return std::remainder(a, 2 * std::numbers::pi); }
@@ -15,7 +17,7 @@ HeadingEstimator::HeadingEstimator(double absolute_gain) : gain_(absolute_gain) 
 
 double HeadingEstimator::update(double time, double gyro_z, std::optional<double> absolute) {
   if (started_) {
-    const double dt = std::clamp(time - last_time_, 0.0, 0.1);
+    const double dt = std::clamp(elapsed_time(last_time_, time), 0.0, 0.1);
     yaw_ = wrap_angle(yaw_ + gyro_z * dt);
   }
   started_ = true;

@@ -277,7 +277,7 @@ WalkOutput WalkEngine::update(const SensorData& s, const WalkRequest& request) {
     left_ = {Side::Left, {0, params_.step_width / 2, 0}};
     right_ = {Side::Right, {0, -params_.step_width / 2, 0}};
   }
-  clock_ = s.time - t0_;
+  clock_ = elapsed_time(t0_, s.time);
   apply_blend();
   advance(clock_, request);
 

@@ -108,6 +108,67 @@ TEST(Connection, SilentServerTimesOutWithClearError) {
   EXPECT_GE(pokes.load(), 5);  // (syn) re-sent about every 10 ms while waiting
 }
 
+// Connects as unum 1 of team "ref" with a beam to (-3, 0) against `srv`; checks that the connect
+// consumed `frames` frames and that the server saw what it expected.
+void connect_and_check(fx::TestServer& srv, std::size_t frames) {
+  ConnectionOptions o;
+  o.port = srv.port();
+  o.unum = 1;
+  o.team_name = "ref";
+  o.beam = BeamCommand{-3.0, 0.0, 0.0};
+  Connection c(o);
+  ASSERT_FALSE(c.connect()) << c.last_error();
+  EXPECT_EQ(c.frames_received(), frames);
+  EXPECT_EQ(c.last_perception().game.unum, 1);
+  c.disconnect();
+  srv.join();
+  EXPECT_EQ(srv.failures(), std::vector<std::string>{});
+}
+
+// Like `gaitswarm sim`: the first frame comes unasked. The client must not poke before it waits
+// (a poke crossing that frame would be taken as the reply to it), so the first thing after the
+// scene is the init.
+TEST(Connection, FirstFrameThatComesUnaskedIsAnsweredWithoutPokes) {
+  const auto recs = fx::named_trace("stand_idle");
+  fx::TestServer srv;
+  srv.start([&](fx::TestServer& s) {
+    auto peer = s.accept();
+    if (!peer) return s.fail("no client");
+    s.expect_eq(peer->read(), "(scene rsg/agent/nao/nao.rsg)", "scene");
+    peer->write(*recs[1].recv);
+    s.expect_eq(peer->read(), "(init (unum 1)(teamname ref))(syn)", "init, no poke before it");
+    peer->write(*recs[2].recv);
+    s.expect_eq(peer->read(), "(syn)", "reply to frame 1");
+    peer->write(*recs[3].recv);
+    s.expect_eq(peer->read(), "(beam -3 0 0)(syn)", "beam");
+    peer->close();
+  });
+  connect_and_check(srv, 3);
+}
+
+// A server that needs a poke for the first frame and takes a second, crossing poke as the reply
+// to it sends two frames. The client reads both before the init, so its replies answer the newest
+// frame from then on (no frame stays queued for the session).
+TEST(Connection, FrameMadeByACrossingPokeIsReadBeforeTheInit) {
+  const auto recs = fx::named_trace("stand_idle");
+  fx::TestServer srv;
+  srv.start([&](fx::TestServer& s) {
+    auto peer = s.accept();
+    if (!peer) return s.fail("no client");
+    s.expect_eq(peer->read(), "(scene rsg/agent/nao/nao.rsg)", "scene");
+    s.expect_eq(peer->read(), "(syn)", "poke");
+    peer->write(*recs[1].recv);
+    peer->write(*recs[2].recv);  // the frame the crossing poke made
+    auto m = peer->read();
+    while (m && *m == "(syn)") m = peer->read();  // pokes that crossed the first frame
+    s.expect_eq(m, "(init (unum 1)(teamname ref))(syn)", "init");
+    peer->write(*recs[3].recv);
+    s.expect_eq(peer->read(), "(beam -3 0 0)(syn)", "beam in reply to the placement frame");
+    peer->close();
+  });
+  connect_and_check(srv, 3);
+}
+
 TEST(Connection, InitWithoutUniformIsRejected) {
   const auto frames = fx::messages("after_init.txt");
   fx::TestServer srv;

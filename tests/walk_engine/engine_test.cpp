@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "gaitswarm/nao/kinematics.hpp"
 
@@ -77,6 +79,53 @@ TEST(WalkEngine, WalksForwardWithContinuousPlanAndEvents) {
   // ~5 s of walking at up to 0.4 m/s (ramp-up included).
   EXPECT_GT(last_com_x, 1.2);
   EXPECT_LT(last_com_x, 2.6);
+}
+
+// The perceptor clock as the server prints it: two decimals.
+double printed_time(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", t);
+  return std::stod(buf);
+}
+
+TEST(ElapsedTime, DoesNotDependOnTheAbsoluteStart) {
+  // 0.70 - 0.20 is 0.49999999999999994 in doubles, 0.62 - 0.12 is 0.5.
+  EXPECT_LT(printed_time(0.70) - printed_time(0.20), 0.5);
+  EXPECT_EQ(we::elapsed_time(printed_time(0.20), printed_time(0.70)), 0.5);
+  for (int k0 = 0; k0 < 20000; k0 += 7) {  // starts up to 400 s
+    const double t0 = printed_time(0.02 * k0);
+    for (int n : {1, 3, 25, 26, 250, 3001}) {
+      const double t = printed_time(0.02 * (k0 + n));
+      ASSERT_EQ(we::elapsed_time(t0, t), we::elapsed_time(0.0, printed_time(0.02 * n))) << k0 << " " << n;
+    }
+  }
+}
+
+// The robot joins a sync-mode server at a wall-clock-dependent time; the engine must command the
+// same velocities, bit for bit, whatever the clock read at its first frame.
+TEST(WalkEngine, OutputDoesNotDependOnWhenTheClockStarted) {
+  auto run = [](int first_cycle) {
+    we::WalkParameters p;
+    we::WalkEngine engine(p);
+    IdealJoints j;
+    we::SensorData s;
+    std::vector<we::JointArray> out;
+    for (int k = 0; k < 300; ++k) {
+      j.apply_and_step();
+      s.time = printed_time(0.02 * (first_cycle + k));
+      s.joints = j.q;
+      const auto o = engine.update(s, k >= 25 && k < 250 ? we::WalkRequest{1.0, 0, 0.2} : we::WalkRequest{});
+      j.pending.push_back(o.velocity);
+      out.push_back(o.velocity);
+    }
+    return out;
+  };
+  const auto ref = run(6);
+  for (int first : {10, 16, 17, 33, 4711}) {
+    const auto other = run(first);
+    for (std::size_t k = 0; k < ref.size(); ++k)
+      ASSERT_EQ(other[k], ref[k]) << "first cycle " << first << ", cycle " << k;
+  }
 }
 
 TEST(WalkEngine, StandingRequestKeepsTheStance) {

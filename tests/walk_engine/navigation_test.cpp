@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
 #include <numbers>
 
 namespace we = gaitswarm::walk_engine;
@@ -25,6 +28,21 @@ TEST(HeadingEstimator, IntegratesTheGyroAndPullsTowardAbsoluteYaw) {
   h.update(2.1, 1.0, std::nullopt);
   EXPECT_NEAR(h.yaw(), 3.2 - 2 * std::numbers::pi, 1e-9);
   EXPECT_THROW(we::HeadingEstimator(1.5), std::invalid_argument);
+}
+
+TEST(HeadingEstimator, SameYawWhateverTheClockReadAtTheStart) {
+  auto run = [](int first_cycle) {
+    we::HeadingEstimator h(0.0);
+    double yaw = 0;
+    for (int k = 0; k < 500; ++k) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.2f", 0.02 * (first_cycle + k));  // the server's clock
+      yaw = h.update(std::stod(buf), 0.3 + 0.01 * (k % 7), k == 0 ? std::optional<double>(0.1) : std::nullopt);
+    }
+    return yaw;
+  };
+  const double ref = run(6);
+  for (int first : {10, 16, 17, 33, 4711}) EXPECT_EQ(run(first), ref) << first;
 }
 
 TEST(WaypointFollower, TurnsOnTheSpotThenWalksAndStopsAtTheEnd) {

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
@@ -44,12 +45,26 @@ int wait_exit(pid_t pid, std::chrono::seconds timeout) {
 
 struct Sim {
   pid_t pid = -1;
+  nlohmann::json ports;  ///< {agent_port, monitor_port} once started
   ~Sim() {
     if (pid > 0) {
       ::kill(pid, SIGTERM);
       (void)wait_exit(pid, std::chrono::seconds(5));  // kills it if SIGTERM is not enough
     }
   }
+  /// Starts `gaitswarm sim --training` on free ports; false if it wrote no port file in 20 s.
+  bool start(const fs::path& port_file) {
+    pid = spawn({GAITSWARM_BINARY, "sim", "--agent-port", "0", "--server-port", "0", "--port-file",
+                 port_file.string(), "--training"});
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (pid > 0 && !fs::exists(port_file) && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (!fs::exists(port_file)) return false;
+    ports = nlohmann::json::parse(std::ifstream(port_file));
+    return true;
+  }
+  std::string agent_port() const { return std::to_string(ports.at("agent_port").get<int>()); }
+  std::string monitor_port() const { return std::to_string(ports.at("monitor_port").get<int>()); }
 };
 
 }  // namespace
@@ -59,18 +74,10 @@ TEST(WalkCommand, WalksForwardAgainstGaitswarmSimWithoutFalling) {
   fs::create_directories(dir);
   const fs::path ports = dir / "ports.json", out = dir / "walk.json";
   Sim sim;
-  sim.pid = spawn({GAITSWARM_BINARY, "sim", "--agent-port", "0", "--server-port", "0", "--port-file", ports.string(),
-                   "--training"});
-  ASSERT_GT(sim.pid, 0);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (!fs::exists(ports) && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ASSERT_TRUE(fs::exists(ports)) << "sim did not write its ports";
-  const auto p = nlohmann::json::parse(std::ifstream(ports));
-  const pid_t walk = spawn({GAITSWARM_BINARY, "walk", "--host", "127.0.0.1", "--port",
-                            std::to_string(p.at("agent_port").get<int>()), "--monitor-port",
-                            std::to_string(p.at("monitor_port").get<int>()), "--distance", "1.0", "--time", "8",
-                            "--json", out.string()});
+  ASSERT_TRUE(sim.start(ports)) << "sim did not write its ports";
+  const pid_t walk = spawn({GAITSWARM_BINARY, "walk", "--host", "127.0.0.1", "--port", sim.agent_port(),
+                            "--monitor-port", sim.monitor_port(), "--distance", "1.0", "--time", "8", "--json",
+                            out.string()});
   ASSERT_GT(walk, 0);
   EXPECT_EQ(wait_exit(walk, std::chrono::seconds(90)), 0);
   ASSERT_TRUE(fs::exists(out));
@@ -79,5 +86,37 @@ TEST(WalkCommand, WalksForwardAgainstGaitswarmSimWithoutFalling) {
   EXPECT_GE(r.at("distance_m").get<double>(), 1.0);
   EXPECT_GT(r.at("speed_mps").get<double>(), 0.25);
   EXPECT_LE(r.at("time_s").get<double>(), 8.0);
+  fs::remove_all(dir);
+}
+
+// When the robot joins a sync-mode server depends on wall-clock timing (how many cycles the server
+// has run before, how fast the client answers during the connect). The walk must not: a probe
+// that runs a few cycles first shifts the start, and the telemetry stays the same to the byte.
+TEST(WalkCommand, SameWalkWhateverCycleTheRobotJoinsAt) {
+  const fs::path dir = fs::temp_directory_path() / ("walk_cmd_shift_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::vector<std::string> telemetry;
+  for (const int shift : {0, 2, 7}) {
+    const fs::path ports = dir / ("ports_" + std::to_string(shift) + ".json");
+    const fs::path tel = dir / ("tel_" + std::to_string(shift) + ".csv");
+    Sim sim;
+    ASSERT_TRUE(sim.start(ports)) << "sim did not write its ports";
+    if (shift > 0) {
+      const pid_t probe = spawn({GAITSWARM_BINARY, "--log-level", "warn", "probe", "--port", sim.agent_port(),
+                                 "--cycles", std::to_string(shift)});
+      ASSERT_GT(probe, 0);
+      ASSERT_EQ(wait_exit(probe, std::chrono::seconds(30)), 0);
+    }
+    const pid_t walk = spawn({GAITSWARM_BINARY, "walk", "--host", "127.0.0.1", "--port", sim.agent_port(),
+                              "--monitor-port", sim.monitor_port(), "--distance", "2.0", "--time", "8",
+                              "--telemetry", tel.string()});
+    ASSERT_GT(walk, 0);
+    EXPECT_EQ(wait_exit(walk, std::chrono::seconds(90)), 0) << "shift " << shift;
+    std::ifstream in(tel);
+    telemetry.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    EXPECT_GT(telemetry.back().size(), 10000u) << "shift " << shift;
+  }
+  EXPECT_EQ(telemetry[1], telemetry[0]) << "a start 2 cycles later changed the walk";
+  EXPECT_EQ(telemetry[2], telemetry[0]) << "a start 7 cycles later changed the walk";
   fs::remove_all(dir);
 }

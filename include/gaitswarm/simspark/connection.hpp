@@ -6,8 +6,10 @@
 ///   - `Connection` (agent port 3100, one NAO):
 ///       connect()   TCP connect, `(scene ...)` at once; wait for the first sense frame (sync mode:
 ///                   re-send `(syn)` every `poke_interval` until it comes, as recorded from
-///                   rcssserver3d); `(init (unum N)(teamname T))`; wait until the GS reports the
-///                   assigned uniform/team (robot placed); optional `(beam x y deg)`.
+///                   rcssserver3d, the first one after one interval, and read the frames that
+///                   come within `poke_grace` after it, so the reply answers the newest);
+///                   `(init (unum N)(teamname T))`; wait until the GS reports the assigned
+///                   uniform/team (robot placed); optional `(beam x y deg)`.
 ///                   With `reconnect.attempts > 0` a failed attempt is retried with exponential
 ///                   backoff. After connect() the next call is receive().
 ///       receive()   next sense frame decoded into a Perception, or Errc::timeout after the
@@ -54,6 +56,9 @@ struct ConnectionOptions {
   std::chrono::milliseconds connect_timeout{3000};
   std::chrono::milliseconds read_timeout{3000};   ///< default deadline of receive()
   std::chrono::milliseconds poke_interval{10};    ///< sync mode: (syn) re-send period before frame 1
+  /// Sync mode, after pokes: how long to read further frames (made by a poke that crossed the
+  /// first frame) before replying to the newest.
+  std::chrono::milliseconds poke_grace{50};
   int placement_frames = 10;              ///< frames to wait for the GS uniform after init
   std::size_t max_frame_size = kDefaultMaxFrameSize;
   ReconnectPolicy reconnect;

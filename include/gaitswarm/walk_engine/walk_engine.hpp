@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "gaitswarm/nao/kinematics.hpp"
+#include "gaitswarm/walk_engine/clock.hpp"
 #include "gaitswarm/walk_engine/com_planner.hpp"
 #include "gaitswarm/walk_engine/footstep_planner.hpp"
 #include "gaitswarm/walk_engine/joint_controller.hpp"
