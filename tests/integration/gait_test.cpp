@@ -13,6 +13,8 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -119,6 +121,51 @@ TEST_F(GaitRun, TrainsAGaitAndTheResultWalks) {
   ASSERT_FALSE(w.is_discarded()) << log("walk.log");
   EXPECT_FALSE(w.at("fell").get<bool>());
   EXPECT_GE(w.at("distance_m").get<double>(), 2.0);
+}
+
+// Training is reproducible for a seed: every evaluation of a second run (fresh simulators, other
+// wall-clock timing) has the same position and cost, and the best result is the same.
+TEST_F(GaitRun, TheSameSeedTrainsTheSameGait) {
+  json cfg = {{"algorithm", "pclpso"},
+              {"objective",
+               {{"function", "gait"},
+                {"parameter_space", "configs/walk/parameters.json"},
+                {"base", "configs/walk/default.json"},
+                {"fitness", "configs/fitness/f1_train.json"},
+                {"init_spread", 0.1}}},
+              {"max_evaluations", 8},
+              {"seed", 5},
+              {"swarm", {{"groups", 1}, {"agents_per_group", 2}, {"exchange_period", 1}}},
+              {"distributed", {{"retry_s", 30}}}};
+  std::ofstream(dir_ / "gait.json") << cfg.dump(2);
+  std::vector<std::vector<json>> evals;
+  std::vector<json> bests;
+  for (const char* name : {"a", "b"}) {
+    const fs::path runp = dir_ / name;
+    ASSERT_EQ(run("train '" + (dir_ / "gait.json").string() + "' --out '" + runp.string() + "'",
+                  std::string("train_") + name + ".log"),
+              0)
+        << log(std::string("train_") + name + ".log");
+    std::vector<json> e;
+    std::ifstream in(runp / "evaluations_g0.jsonl");
+    for (std::string l; std::getline(in, l);) {
+      const json j = json::parse(l);
+      e.push_back({{"iteration", j.at("iteration")}, {"particle", j.at("particle")}, {"position", j.at("position")},
+                   {"cost", j.at("cost")}});
+    }
+    std::sort(e.begin(), e.end(), [](const json& x, const json& y) {
+      return std::pair(x.at("iteration").get<int>(), x.at("particle").get<int>()) <
+             std::pair(y.at("iteration").get<int>(), y.at("particle").get<int>());
+    });
+    evals.push_back(e);
+    json best = read(runp / "best.json");
+    ASSERT_TRUE(best.contains("fitness") && best.contains("parameters")) << best.dump(2);
+    bests.push_back({{"fitness", best.at("fitness")}, {"parameters", best.at("parameters")}});
+  }
+  ASSERT_GE(evals[0].size(), 8u);
+  ASSERT_EQ(evals[1].size(), evals[0].size());
+  for (std::size_t i = 0; i < evals[0].size(); ++i) EXPECT_EQ(evals[1][i], evals[0][i]) << "evaluation " << i;
+  EXPECT_EQ(bests[1], bests[0]);
 }
 
 TEST_F(GaitRun, EvalOfALayeredPairUsesTheSwitchItWasTrainedWith) {
