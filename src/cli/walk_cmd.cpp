@@ -139,7 +139,13 @@ int run_walk(const WalkOptions& o) {
   std::optional<Eigen::Vector2d> start_pos, last_pos;
   double start_time = -1, start_yaw = 0, up_z = 9.81, stop_at = -1;
   const bool straight = o.side == 0 && o.turn == 0;
-  const double settle = 0.5;  // s of standing after the beam
+  // Standing after the beam until the robot is still (the beam drops it and it rocks for a while;
+  // a walk started from that swing depends on when exactly it started): at least settle_min,
+  // then kStillFrames frames with the gyro below still_gyro, at most settle_max.
+  const double settle_min = 0.5, settle_max = 3.0, still_gyro = 0.0873;  // s, s, rad/s (5 deg/s)
+  constexpr int kStillFrames = 5;
+  int still = 0;
+  double settle = -1;  // s after the first frame at which the walk started
   for (int k = 0;; ++k) {
     if (auto ec = conn.receive(frame)) {
       std::cerr << "gaitswarm walk: receive: " << conn.last_error() << " (" << ec.message() << ")\n";
@@ -151,10 +157,16 @@ int run_walk(const WalkOptions& o) {
     if (k == 0) start_time = sensors.time;
     const double t = we::elapsed_time(start_time, sensors.time);
     we::WalkRequest req;
-    if (t >= settle && stop_at < 0) {
+    still = sensors.gyro.norm() < still_gyro ? still + 1 : 0;
+    if (settle < 0 && t >= settle_min && (still >= kStillFrames || t >= settle_max)) {
+      settle = t;
+      if (still < kStillFrames)
+        std::cerr << "gaitswarm walk: the robot was not still after " << settle_max << " s; walking anyway\n";
+    }
+    if (settle >= 0 && stop_at < 0) {
       if (!start_pos && last_pos) start_pos = last_pos;
       if (res.time == 0 && k > 0) start_yaw = yaw;
-      res.time = t - settle;
+      res.time = we::elapsed_time(settle, t);
       req = {o.forward, o.side, o.turn};
       if (straight && o.forward > 0) {
         // Heading control: follow the start line when the pose is sensed, else hold the heading.
@@ -177,7 +189,7 @@ int run_walk(const WalkOptions& o) {
       // The engine's plan frame is its stance at the first cycle; the robot stands still until
       // the walk starts, so the pose sensed then anchors the plan frame on the field.
       if (start_pos && heading.absolute()) telemetry->anchor(*start_pos, start_yaw);
-      telemetry->row(t - settle, out.telemetry, last_pos);
+      telemetry->row(we::elapsed_time(settle, t), out.telemetry, last_pos);
     }
     if (auto ec = send_velocities(conn, out.velocity, params.robot_type)) {
       std::cerr << "gaitswarm walk: send: " << ec.message() << "\n";
@@ -189,7 +201,8 @@ int run_walk(const WalkOptions& o) {
   std::cout << "distance_m " << res.distance << " time_s " << res.time << " speed_mps " << speed << " fell "
             << (res.fell ? "yes" : "no") << (res.absolute ? "" : " (no mypos from the server: distance unknown)") << "\n";
   if (!o.json.empty()) {
-    const nlohmann::json j = {{"distance_m", res.distance}, {"time_s", res.time}, {"speed_mps", speed}, {"fell", res.fell}};
+    const nlohmann::json j = {{"distance_m", res.distance}, {"time_s", res.time}, {"speed_mps", speed}, {"fell", res.fell},
+                              {"settle_s", settle}};
     std::ofstream(o.json) << j.dump(2) << "\n";
   }
   return res.fell ? 4 : 0;
@@ -216,7 +229,7 @@ void add_walk(CLI::App& app, int& exit_code) {
   sub->add_option("--start-x", o->start_x, "beam x, m (team frame)")->capture_default_str();
   sub->add_option("--start-y", o->start_y, "beam y, m")->capture_default_str();
   sub->add_option("--start-yaw", o->start_yaw_deg, "beam heading, deg (0 = toward the opponent goal)")->capture_default_str();
-  sub->add_option("--json", o->json, "write {distance_m, time_s, speed_mps, fell} here");
+  sub->add_option("--json", o->json, "write {distance_m, time_s, speed_mps, fell, settle_s (standing before the walk)} here");
   sub->add_option("--physics", o->physics, "physics of the own simulator (without --host): fast or exact")
       ->check(CLI::IsMember({"exact", "fast"}))
       ->capture_default_str();

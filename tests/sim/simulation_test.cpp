@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <regex>
 
 #include "sim/sim_test_util.hpp"
 
@@ -228,6 +229,40 @@ TEST(Simulation, SameSeedSameFramesOtherSeedOtherVisionNoise) {
   const std::string a = run(11), b = run(11), c = run(12);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
+}
+
+// A robot that was built, stepped and removed before must not change the physics of the next
+// one. It leaves without an init: an init would take the team's first init slot and the first
+// team name (rcssserver3d keeps both), which places the next robot elsewhere or on the other side
+// before its beam. Vision noise is off (its stream is per agent id); the clocks differ, so time
+// and game time are cut out of the frames before comparing.
+TEST(Simulation, ARobotThatLeftDoesNotChangeTheNextOnesPhysics) {
+  auto run = [](PhysicsMode mode, bool robot_before) {
+    SimulationParams p = training_params();
+    p.physics = mode;
+    p.vision_noise = false;
+    Simulation sim(p);
+    if (robot_before) {
+      const AgentId early = connect_nao(sim);
+      for (int i = 0; i < 7; ++i) step(sim, early, "(lle3 1)(rae1 -1)");
+      sim.disconnect_agent(early);
+      sim.run_cycle();
+    }
+    const AgentId a = standing_nao(sim, "ref", 1, -3, 0, 0, 30);
+    std::string all;
+    for (int i = 0; i < 60; ++i) all += step(sim, a, i < 30 ? "(lle4 -1)(rae1 1)" : "(lle4 1)(rae1 -1)");
+    static const std::regex clock(R"(\(now [-0-9.]+\)|\(t [-0-9.]+\))");
+    return std::regex_replace(all, clock, "");
+  };
+  for (const PhysicsMode mode : {PhysicsMode::Fast, PhysicsMode::Exact}) {
+    const std::string fresh = run(mode, false), after = run(mode, true);
+    ASSERT_GT(fresh.size(), 10000u);
+    std::size_t at = 0;
+    while (at < fresh.size() && at < after.size() && fresh[at] == after[at]) ++at;
+    EXPECT_EQ(at, fresh.size()) << (mode == PhysicsMode::Fast ? "fast" : "exact") << ": first difference at "
+                                << at << ": " << fresh.substr(at > 40 ? at - 40 : 0, 120) << " | "
+                                << after.substr(at > 40 ? at - 40 : 0, 120);
+  }
 }
 
 TEST(Simulation, HearSelfInTheSecondFrameAfterSay) {

@@ -388,5 +388,43 @@ void check_angles_follow_the_state(PhysicsMode mode) {
 TEST(World, SensedAnglesFollowTheStateExact) { check_angles_follow_the_state(PhysicsMode::Exact); }
 TEST(World, SensedAnglesFollowTheStateFast) { check_angles_follow_the_state(PhysicsMode::Fast); }
 
+// A robot's physics does not depend on the worlds and robots that were stepped before in the
+// process (the fast stepper keeps per-thread scratch between steps): the same script in a fresh
+// world gives bit-identical poses whatever ran before it.
+std::vector<double> scripted_poses(PhysicsMode mode) {
+  World w(WorldParams{.physics = mode});
+  const int id = standing_robot(w);
+  std::vector<double> out;
+  for (int k = 0; k < 100; ++k) {
+    w.set_joint_velocity(id, nao::Joint::LKneePitch, k < 50 ? -0.5 : 0.5);
+    w.set_joint_velocity(id, nao::Joint::RShoulderPitch, 1.0);
+    w.step();
+    for (const auto& b : w.body_poses(id))
+      for (int i = 0; i < 3; ++i) out.push_back(b.pose.translation()[i]);
+  }
+  return out;
+}
+
+TEST(World, SameScriptSamePosesWhateverRanBefore) {
+  for (const PhysicsMode mode : {PhysicsMode::Fast, PhysicsMode::Exact}) {
+    const auto first = scripted_poses(mode);
+    {
+      World other(WorldParams{.physics = mode});  // a different robot history in between
+      const int a = standing_robot(other, 2);
+      const int b = other.add_robot(0);
+      other.set_joint_velocity(a, nao::Joint::LHipPitch, 1.0);
+      for (int i = 0; i < 30; ++i) other.step();
+      other.remove_robot(b);
+      for (int i = 0; i < 5; ++i) other.step();
+    }
+    const auto second = scripted_poses(mode);
+    ASSERT_EQ(second.size(), first.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < first.size(); ++i) differ += first[i] != second[i];
+    EXPECT_EQ(differ, 0u) << (mode == PhysicsMode::Fast ? "fast" : "exact") << ": " << differ << " of "
+                          << first.size() << " coordinates differ";
+  }
+}
+
 }  // namespace
 }  // namespace gaitswarm::sim

@@ -1,12 +1,17 @@
 // Integration: `gaitswarm walk` against a `gaitswarm sim --training` process over TCP.
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -67,6 +72,45 @@ struct Sim {
   std::string monitor_port() const { return std::to_string(ports.at("monitor_port").get<int>()); }
 };
 
+/// A NAO that only runs cycles: scene, then (syn) in reply to `cycles` frames, then it leaves.
+/// No init, so it takes no team or init slot (those would move the next robot's start: a second
+/// team is the right one, mirrored on the field). Returns false on a socket error.
+bool run_cycles_without_init(int port, int cycles) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  if (fd < 0) return false;
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  auto send_frame = [fd](const std::string& m) {
+    const auto n = static_cast<std::uint32_t>(m.size());
+    const std::string f = std::string{static_cast<char>(n >> 24), static_cast<char>(n >> 16),
+                                      static_cast<char>(n >> 8), static_cast<char>(n)} + m;
+    return ::send(fd, f.data(), f.size(), 0) == static_cast<ssize_t>(f.size());
+  };
+  auto read_all = [fd](char* p, std::size_t n) {
+    while (n > 0) {
+      const ssize_t got = ::recv(fd, p, n, 0);
+      if (got <= 0) return false;
+      p += got;
+      n -= static_cast<std::size_t>(got);
+    }
+    return true;
+  };
+  bool ok = ::connect(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0 &&
+            send_frame("(scene rsg/agent/nao/nao.rsg)");
+  for (int i = 0; ok && i < cycles; ++i) {
+    std::array<unsigned char, 4> h{};
+    ok = read_all(reinterpret_cast<char*>(h.data()), h.size());
+    std::string body(static_cast<std::size_t>(h[0]) << 24 | static_cast<std::size_t>(h[1]) << 16 |
+                         static_cast<std::size_t>(h[2]) << 8 | h[3],
+                     '\0');
+    ok = ok && read_all(body.data(), body.size()) && send_frame("(syn)");
+  }
+  ::close(fd);
+  return ok;
+}
+
 }  // namespace
 
 TEST(WalkCommand, WalksForwardAgainstGaitswarmSimWithoutFalling) {
@@ -86,11 +130,15 @@ TEST(WalkCommand, WalksForwardAgainstGaitswarmSimWithoutFalling) {
   EXPECT_GE(r.at("distance_m").get<double>(), 1.0);
   EXPECT_GT(r.at("speed_mps").get<double>(), 0.25);
   EXPECT_LE(r.at("time_s").get<double>(), 8.0);
+  // It stood until still after the beam: longer than the 0.5 s minimum (the drop makes it rock),
+  // well before the 3 s cap.
+  EXPECT_GT(r.at("settle_s").get<double>(), 0.6);
+  EXPECT_LT(r.at("settle_s").get<double>(), 2.5);
   fs::remove_all(dir);
 }
 
 // When the robot joins a sync-mode server depends on wall-clock timing (how many cycles the server
-// has run before, how fast the client answers during the connect). The walk must not: a probe
+// has run before, how fast the client answers during the connect). The walk must not: a robot
 // that runs a few cycles first shifts the start, and the telemetry stays the same to the byte.
 TEST(WalkCommand, SameWalkWhateverCycleTheRobotJoinsAt) {
   const fs::path dir = fs::temp_directory_path() / ("walk_cmd_shift_" + std::to_string(::getpid()));
@@ -102,10 +150,7 @@ TEST(WalkCommand, SameWalkWhateverCycleTheRobotJoinsAt) {
     Sim sim;
     ASSERT_TRUE(sim.start(ports)) << "sim did not write its ports";
     if (shift > 0) {
-      const pid_t probe = spawn({GAITSWARM_BINARY, "--log-level", "warn", "probe", "--port", sim.agent_port(),
-                                 "--cycles", std::to_string(shift)});
-      ASSERT_GT(probe, 0);
-      ASSERT_EQ(wait_exit(probe, std::chrono::seconds(30)), 0);
+      ASSERT_TRUE(run_cycles_without_init(std::stoi(sim.agent_port()), shift));
     }
     const pid_t walk = spawn({GAITSWARM_BINARY, "walk", "--host", "127.0.0.1", "--port", sim.agent_port(),
                               "--monitor-port", sim.monitor_port(), "--distance", "2.0", "--time", "8",
@@ -116,7 +161,7 @@ TEST(WalkCommand, SameWalkWhateverCycleTheRobotJoinsAt) {
     telemetry.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     EXPECT_GT(telemetry.back().size(), 10000u) << "shift " << shift;
   }
-  EXPECT_EQ(telemetry[1], telemetry[0]) << "a start 2 cycles later changed the walk";
-  EXPECT_EQ(telemetry[2], telemetry[0]) << "a start 7 cycles later changed the walk";
+  EXPECT_TRUE(telemetry[1] == telemetry[0]) << "a start 2 cycles later changed the walk";
+  EXPECT_TRUE(telemetry[2] == telemetry[0]) << "a start 7 cycles later changed the walk";
   fs::remove_all(dir);
 }
