@@ -75,18 +75,24 @@ TEST_F(GaitRun, EvalStraightProtocolOfTheDefaultWalk) {
   EXPECT_EQ(lines, 4);
 }
 
-TEST_F(GaitRun, TrainsAGaitAndTheResultWalks) {
-  json cfg = {{"algorithm", "pclpso"},
+/// A tiny gait training config (4 evaluations, 1 group of 2 agents; tests raise the budget).
+json tiny_stage(const std::string& fitness, int seed) {
+  return json{{"algorithm", "pclpso"},
               {"objective",
                {{"function", "gait"},
                 {"parameter_space", "configs/walk/parameters.json"},
                 {"base", "configs/walk/default.json"},
-                {"fitness", "configs/fitness/f1.json"},
+                {"fitness", fitness},
                 {"init_spread", 0.05}}},
-              {"max_evaluations", 8},
-              {"seed", 3},
+              {"max_evaluations", 4},
+              {"seed", seed},
               {"swarm", {{"groups", 1}, {"agents_per_group", 2}, {"exchange_period", 1}}},
               {"distributed", {{"retry_s", 30}}}};
+}
+
+TEST_F(GaitRun, TrainsAGaitAndTheResultWalks) {
+  json cfg = tiny_stage("configs/fitness/f1.json", 3);
+  cfg["max_evaluations"] = 8;
   std::ofstream(dir_ / "gait.json") << cfg.dump(2);
   const fs::path runp = dir_ / "run";
   ASSERT_EQ(run("train '" + (dir_ / "gait.json").string() + "' --out '" + runp.string() + "'", "train.log"), 0)
@@ -126,17 +132,9 @@ TEST_F(GaitRun, TrainsAGaitAndTheResultWalks) {
 // Training is reproducible for a seed: every evaluation of a second run (fresh simulators, other
 // wall-clock timing) has the same position and cost, and the best result is the same.
 TEST_F(GaitRun, TheSameSeedTrainsTheSameGait) {
-  json cfg = {{"algorithm", "pclpso"},
-              {"objective",
-               {{"function", "gait"},
-                {"parameter_space", "configs/walk/parameters.json"},
-                {"base", "configs/walk/default.json"},
-                {"fitness", "configs/fitness/f1_train.json"},
-                {"init_spread", 0.1}}},
-              {"max_evaluations", 8},
-              {"seed", 5},
-              {"swarm", {{"groups", 1}, {"agents_per_group", 2}, {"exchange_period", 1}}},
-              {"distributed", {{"retry_s", 30}}}};
+  json cfg = tiny_stage("configs/fitness/f1_train.json", 5);
+  cfg["max_evaluations"] = 8;
+  cfg["objective"]["init_spread"] = 0.1;
   std::ofstream(dir_ / "gait.json") << cfg.dump(2);
   std::vector<std::vector<json>> evals;
   std::vector<json> bests;
@@ -188,21 +186,6 @@ TEST_F(GaitRun, EvalOfALayeredPairUsesTheSwitchItWasTrainedWith) {
   std::ofstream(dir_ / "turn.json") << turn.dump(2);
   EXPECT_EQ(run(pair, "bad.log"), 2) << log("bad.log");
   EXPECT_NE(log("bad.log").find("describe.switch"), std::string::npos) << log("bad.log");
-}
-
-/// A tiny gait training stage (4 evaluations, 1 group of 2 agents) for the layered tests.
-json tiny_stage(const std::string& fitness, int seed) {
-  return json{{"algorithm", "pclpso"},
-              {"objective",
-               {{"function", "gait"},
-                {"parameter_space", "configs/walk/parameters.json"},
-                {"base", "configs/walk/default.json"},
-                {"fitness", fitness},
-                {"init_spread", 0.05}}},
-              {"max_evaluations", 4},
-              {"seed", seed},
-              {"swarm", {{"groups", 1}, {"agents_per_group", 2}, {"exchange_period", 1}}},
-              {"distributed", {{"retry_s", 30}}}};
 }
 
 TEST_F(GaitRun, LayeredStagesStartFromThePreviousOptimum) {

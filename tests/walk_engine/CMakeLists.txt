@@ -12,6 +12,6 @@ gaitswarm_test(gaitswarm_walk_engine_tests SOURCES ${_walk_test_sources} DEPS ${
 # `gaitswarm walk` end to end against a `gaitswarm sim` process over TCP.
 if(TARGET gaitswarm)
   gaitswarm_test(gaitswarm_walk_engine_integration_tests SOURCES walk_cmd_test.cpp
-                 DEPS nlohmann_json::nlohmann_json LABELS integration TIMEOUT 180)
+                 DEPS gaitswarm::simspark nlohmann_json::nlohmann_json LABELS integration TIMEOUT 180)
   add_dependencies(gaitswarm_walk_engine_integration_tests gaitswarm)
 endif()

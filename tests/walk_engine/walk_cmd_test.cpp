@@ -1,17 +1,11 @@
 // Integration: `gaitswarm walk` against a `gaitswarm sim --training` process over TCP.
-#include <arpa/inet.h>
-#include <netinet/in.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <gtest/gtest.h>
-
-#include <array>
 #include <chrono>
-#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -19,6 +13,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "sim/sim_process.hpp"
 
 extern char** environ;
 
@@ -40,7 +36,8 @@ int wait_exit(pid_t pid, std::chrono::seconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   int status = 0;
   while (std::chrono::steady_clock::now() < deadline) {
-    if (::waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (::waitpid(pid, &status, WNOHANG) == pid)
+      return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling a child, deadline above
   }
   ::kill(pid, SIGKILL);
@@ -48,66 +45,13 @@ int wait_exit(pid_t pid, std::chrono::seconds timeout) {
   return -1;
 }
 
-struct Sim {
-  pid_t pid = -1;
-  nlohmann::json ports;  ///< {agent_port, monitor_port} once started
-  ~Sim() {
-    if (pid > 0) {
-      ::kill(pid, SIGTERM);
-      (void)wait_exit(pid, std::chrono::seconds(5));  // kills it if SIGTERM is not enough
-    }
-  }
-  /// Starts `gaitswarm sim --training` on free ports; false if it wrote no port file in 20 s.
-  bool start(const fs::path& port_file) {
-    pid = spawn({GAITSWARM_BINARY, "sim", "--agent-port", "0", "--server-port", "0", "--port-file",
-                 port_file.string(), "--training"});
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (pid > 0 && !fs::exists(port_file) && std::chrono::steady_clock::now() < deadline)
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (!fs::exists(port_file)) return false;
-    ports = nlohmann::json::parse(std::ifstream(port_file));
-    return true;
-  }
-  std::string agent_port() const { return std::to_string(ports.at("agent_port").get<int>()); }
-  std::string monitor_port() const { return std::to_string(ports.at("monitor_port").get<int>()); }
-};
-
 /// A NAO that only runs cycles: scene, then (syn) in reply to `cycles` frames, then it leaves.
 /// No init, so it takes no team or init slot (those would move the next robot's start: a second
-/// team is the right one, mirrored on the field). Returns false on a socket error.
+/// team is the right one, mirrored on the field). False if a frame did not come.
 bool run_cycles_without_init(int port, int cycles) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  if (fd < 0) return false;
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(static_cast<std::uint16_t>(port));
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  auto send_frame = [fd](const std::string& m) {
-    const auto n = static_cast<std::uint32_t>(m.size());
-    const std::string f = std::string{static_cast<char>(n >> 24), static_cast<char>(n >> 16),
-                                      static_cast<char>(n >> 8), static_cast<char>(n)} + m;
-    return ::send(fd, f.data(), f.size(), 0) == static_cast<ssize_t>(f.size());
-  };
-  auto read_all = [fd](char* p, std::size_t n) {
-    while (n > 0) {
-      const ssize_t got = ::recv(fd, p, n, 0);
-      if (got <= 0) return false;
-      p += got;
-      n -= static_cast<std::size_t>(got);
-    }
-    return true;
-  };
-  bool ok = ::connect(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0 &&
-            send_frame("(scene rsg/agent/nao/nao.rsg)");
-  for (int i = 0; ok && i < cycles; ++i) {
-    std::array<unsigned char, 4> h{};
-    ok = read_all(reinterpret_cast<char*>(h.data()), h.size());
-    std::string body(static_cast<std::size_t>(h[0]) << 24 | static_cast<std::size_t>(h[1]) << 16 |
-                         static_cast<std::size_t>(h[2]) << 8 | h[3],
-                     '\0');
-    ok = ok && read_all(body.data(), body.size()) && send_frame("(syn)");
-  }
-  ::close(fd);
+  gaitswarm::sim::test::FramedClient c(port);
+  bool ok = c.connected() && c.send("(scene rsg/agent/nao/nao.rsg)");
+  for (int i = 0; ok && i < cycles; ++i) ok = c.receive().has_value() && c.send("(syn)");
   return ok;
 }
 
@@ -116,12 +60,13 @@ bool run_cycles_without_init(int port, int cycles) {
 TEST(WalkCommand, WalksForwardAgainstGaitswarmSimWithoutFalling) {
   const fs::path dir = fs::temp_directory_path() / ("walk_cmd_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const fs::path ports = dir / "ports.json", out = dir / "walk.json";
-  Sim sim;
-  ASSERT_TRUE(sim.start(ports)) << "sim did not write its ports";
-  const pid_t walk = spawn({GAITSWARM_BINARY, "walk", "--host", "127.0.0.1", "--port", sim.agent_port(),
-                            "--monitor-port", sim.monitor_port(), "--distance", "1.0", "--time", "8", "--json",
-                            out.string()});
+  const fs::path out = dir / "walk.json";
+  gaitswarm::sim::test::SimProcess sim({"--training"});
+  ASSERT_TRUE(sim.ok()) << "sim did not write its ports";
+  const pid_t walk =
+      spawn({GAITSWARM_BINARY, "walk", "--host", "127.0.0.1", "--port",
+             std::to_string(sim.agent_port()), "--monitor-port", std::to_string(sim.monitor_port()),
+             "--distance", "1.0", "--time", "8", "--json", out.string()});
   ASSERT_GT(walk, 0);
   EXPECT_EQ(wait_exit(walk, std::chrono::seconds(90)), 0);
   ASSERT_TRUE(fs::exists(out));
@@ -145,16 +90,16 @@ TEST(WalkCommand, SameWalkWhateverCycleTheRobotJoinsAt) {
   fs::create_directories(dir);
   std::vector<std::string> telemetry;
   for (const int shift : {0, 2, 7}) {
-    const fs::path ports = dir / ("ports_" + std::to_string(shift) + ".json");
     const fs::path tel = dir / ("tel_" + std::to_string(shift) + ".csv");
-    Sim sim;
-    ASSERT_TRUE(sim.start(ports)) << "sim did not write its ports";
+    gaitswarm::sim::test::SimProcess sim({"--training"});
+    ASSERT_TRUE(sim.ok()) << "sim did not write its ports";
     if (shift > 0) {
-      ASSERT_TRUE(run_cycles_without_init(std::stoi(sim.agent_port()), shift));
+      ASSERT_TRUE(run_cycles_without_init(sim.agent_port(), shift));
     }
-    const pid_t walk = spawn({GAITSWARM_BINARY, "walk", "--host", "127.0.0.1", "--port", sim.agent_port(),
-                              "--monitor-port", sim.monitor_port(), "--distance", "2.0", "--time", "8",
-                              "--telemetry", tel.string()});
+    const pid_t walk = spawn({GAITSWARM_BINARY, "walk", "--host", "127.0.0.1", "--port",
+                              std::to_string(sim.agent_port()), "--monitor-port",
+                              std::to_string(sim.monitor_port()), "--distance", "2.0", "--time",
+                              "8", "--telemetry", tel.string()});
     ASSERT_GT(walk, 0);
     EXPECT_EQ(wait_exit(walk, std::chrono::seconds(90)), 0) << "shift " << shift;
     std::ifstream in(tel);
