@@ -120,14 +120,14 @@ int run_walk(const WalkOptions& o) {
     std::cerr << "gaitswarm walk: connect: " << conn.last_error() << " (" << ec.message() << ")\n";
     return 1;
   }
-  // PlayOn so the robot may cross the halfway line (BeforeKickOff sends it back).
+  // PlayOn so the robot may cross the halfway line (BeforeKickOff sends it back). Sent when the
+  // walk starts, not now: the beam just sent is realised after the next frame, and a PlayOn that
+  // the server realises first voids it (no beams in PlayOn), so the robot would start wherever
+  // init put it, depending on timing.
   simspark::TrainerConnection trainer(to);
-  if (!trainer.connect()) {
-    const simspark::TrainerCommand play = simspark::PlayModeCommand{simspark::PlayMode::PlayOn};
-    (void)trainer.send(std::span(&play, 1));
-  } else {
+  const bool have_trainer = !trainer.connect();
+  if (!have_trainer)
     std::cerr << "gaitswarm walk: no monitor port (" << trainer.last_error() << "); staying in the current play mode\n";
-  }
 
   std::unique_ptr<TelemetryWriter> telemetry;
   if (!o.telemetry.empty()) telemetry = std::make_unique<TelemetryWriter>(o.telemetry);
@@ -160,6 +160,10 @@ int run_walk(const WalkOptions& o) {
     still = sensors.gyro.norm() < still_gyro ? still + 1 : 0;
     if (settle < 0 && t >= settle_min && (still >= kStillFrames || t >= settle_max)) {
       settle = t;
+      if (have_trainer) {
+        const simspark::TrainerCommand play = simspark::PlayModeCommand{simspark::PlayMode::PlayOn};
+        (void)trainer.send(std::span(&play, 1));
+      }
       if (still < kStillFrames)
         std::cerr << "gaitswarm walk: the robot was not still after " << settle_max << " s; walking anyway\n";
     }

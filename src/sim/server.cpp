@@ -14,9 +14,9 @@
 #pragma GCC diagnostic pop
 #include <fstream>
 #include <memory>
-#include <vector>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <vector>
 
 #include "gaitswarm/common/log.hpp"
 #include "gaitswarm/simspark/framing.hpp"
@@ -29,15 +29,17 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 struct Client {
-  explicit Client(tcp::socket s, std::size_t max_frame) : socket(std::move(s)), decoder(max_frame) {}
+  explicit Client(tcp::socket s, std::size_t max_frame)
+      : socket(std::move(s)), decoder(max_frame) {}
   tcp::socket socket;
   simspark::FrameDecoder decoder;
   std::array<char, 64 * 1024> buf{};
-  std::string pending;         // unsent remainder of the last frame
+  std::string pending;  // unsent remainder of the last frame
   std::size_t pending_off = 0;
-  AgentId agent = -1;          // -1 for monitor clients
-  bool needs_full = true;      // monitor: next frame is a full state
+  AgentId agent = -1;      // -1 for monitor clients
+  bool needs_full = true;  // monitor: next frame is a full state
   bool closed = false;
+  bool read_after_cycle = false;  // agent: next read is started after the cycle's frames went out
   std::string peer;
 };
 
@@ -53,8 +55,8 @@ struct Server::Impl {
   tcp::acceptor agent_acceptor;
   tcp::acceptor monitor_acceptor;
   asio::signal_set signals;
-  std::vector<std::shared_ptr<Client>> agents;   // handlers hold a shared_ptr: closed clients
-  std::vector<std::shared_ptr<Client>> monitors; // are erased while a read may still complete
+  std::vector<std::shared_ptr<Client>> agents;    // handlers hold a shared_ptr: closed clients
+  std::vector<std::shared_ptr<Client>> monitors;  // are erased while a read may still complete
   std::atomic<bool> stopping{false};
   long cycles = 0;
 
@@ -107,39 +109,57 @@ struct Server::Impl {
   }
 
   void read(const std::shared_ptr<Client>& cp) {
-    cp->socket.async_read_some(asio::buffer(cp->buf), [this, cp](boost::system::error_code ec,
-                                                             std::size_t n) {
-      Client& c = *cp;
-      if (c.closed) return;
-      if (ec) {
-        if (ec != asio::error::eof && ec != asio::error::operation_aborted)
-          logger("sim")->info("{} {}: {}", c.agent >= 0 ? "agent" : "monitor", c.peer, ec.message());
-        else if (ec == asio::error::eof && c.decoder.buffered() > 0)
-          logger("sim")->warn("{} {}: connection closed in the middle of a frame ({} bytes unread)",
-                              c.agent >= 0 ? "agent" : "monitor", c.peer, c.decoder.buffered());
-        close(c);
-        return;
-      }
-      c.decoder.feed(std::string_view(c.buf.data(), n));
-      while (auto frame = c.decoder.next_frame()) {
-        if (c.agent >= 0) {
-          if (!sim.on_agent_bytes(c.agent, *frame)) {
-            close(c);
-            return;
-          }
-        } else {
-          sim.on_trainer_bytes(*frame);
+    cp->socket.async_read_some(
+        asio::buffer(cp->buf),
+        [this, cp](boost::system::error_code ec, std::size_t n) { on_read(cp, ec, n); });
+  }
+
+  // In sync mode the reply to a cycle's frame has usually arrived by the time the cycle is done
+  // (frames sent, physics stepped): read it right away, without an epoll_wait.
+  void read_now(const std::shared_ptr<Client>& cp) {
+    boost::system::error_code ec;
+    const std::size_t n = cp->socket.read_some(asio::buffer(cp->buf), ec);
+    if (ec == asio::error::would_block || ec == asio::error::try_again) return read(cp);
+    on_read(cp, ec, n);
+  }
+
+  void on_read(const std::shared_ptr<Client>& cp, boost::system::error_code ec, std::size_t n) {
+    Client& c = *cp;
+    if (c.closed) return;
+    if (ec) {
+      if (ec != asio::error::eof && ec != asio::error::operation_aborted)
+        logger("sim")->info("{} {}: {}", c.agent >= 0 ? "agent" : "monitor", c.peer, ec.message());
+      else if (ec == asio::error::eof && c.decoder.buffered() > 0)
+        logger("sim")->warn("{} {}: connection closed in the middle of a frame ({} bytes unread)",
+                            c.agent >= 0 ? "agent" : "monitor", c.peer, c.decoder.buffered());
+      close(c);
+      return;
+    }
+    c.decoder.feed(std::string_view(c.buf.data(), n));
+    while (auto frame = c.decoder.next_frame()) {
+      if (c.agent >= 0) {
+        if (!sim.on_agent_bytes(c.agent, *frame)) {
+          close(c);
+          return;
         }
+      } else {
+        sim.on_trainer_bytes(*frame);
       }
-      if (c.decoder.failed()) {
-        logger("sim")->warn("{} {}: frame of {} bytes exceeds the {} byte cap; dropping it",
-                            c.agent >= 0 ? "agent" : "monitor", c.peer,
-                            c.decoder.rejected_length(), c.decoder.max_payload());
-        close(c);
-        return;
-      }
-      read(cp);
-    });
+    }
+    if (c.decoder.failed()) {
+      logger("sim")->warn("{} {}: frame of {} bytes exceeds the {} byte cap; dropping it",
+                          c.agent >= 0 ? "agent" : "monitor", c.peer, c.decoder.rejected_length(),
+                          c.decoder.max_payload());
+      close(c);
+      return;
+    }
+    // Sync mode: this message completed the cycle's (syn)s, so the agent's next message can
+    // only answer the frame the cycle is about to send; it is read after the cycle.
+    if (c.agent >= 0 && !params.real_time && sim.ready()) {
+      c.read_after_cycle = true;
+      return;
+    }
+    read(cp);
   }
 
   void close(Client& c) {
@@ -172,8 +192,10 @@ struct Server::Impl {
     const std::array<asio::const_buffer, 2> bufs = {asio::buffer(header),
                                                     asio::buffer(payload.data(), payload.size())};
     std::size_t n = c.socket.write_some(bufs, ec);
-    if (ec == asio::error::would_block) n = 0;
-    else if (ec) return close(c);
+    if (ec == asio::error::would_block)
+      n = 0;
+    else if (ec)
+      return close(c);
     const std::size_t total = header.size() + payload.size();
     if (n < total) {  // keep the remainder
       c.pending.clear();
@@ -209,6 +231,13 @@ struct Server::Impl {
           send(*m, sim.monitor_frame());
         }
       }
+    }
+    // After the physics step, so that an agent on another core has had the step's time to reply.
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      const auto c = agents[i];
+      if (!c->read_after_cycle || c->closed) continue;
+      c->read_after_cycle = false;
+      read_now(c);
     }
     for (AgentId id : sim.take_dropped()) {
       for (auto& c : agents)
@@ -248,7 +277,9 @@ Server::Server(Simulation& sim, const ServerParams& params)
 
 Server::~Server() = default;
 
-std::uint16_t Server::agent_port() const { return impl_->agent_acceptor.local_endpoint().port(); }
+std::uint16_t Server::agent_port() const {
+  return impl_->agent_acceptor.local_endpoint().port();
+}
 std::uint16_t Server::monitor_port() const {
   return impl_->monitor_acceptor.local_endpoint().port();
 }
@@ -290,8 +321,10 @@ long Server::run() {
     // Ready but early (real time): wait for the tick or any event. Not ready (no agent yet, or a
     // (syn) missing): wait for the next event; the tick is then in the past and the cycle runs
     // as soon as the agents are ready. (run_one_until() with a past time runs nothing.)
-    if (s.params.real_time && s.sim.ready()) s.io.run_one_until(next_tick);
-    else s.io.run_one();
+    if (s.params.real_time && s.sim.ready())
+      s.io.run_one_until(next_tick);
+    else
+      s.io.run_one();
   }
   boost::system::error_code ec;
   s.agent_acceptor.close(ec);

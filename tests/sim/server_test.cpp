@@ -262,8 +262,10 @@ TEST(ServerProcess, RealTimePacesCyclesAndAMonitorWatchesAWalk) {
                     " --time 3 --distance 10 --json " + walk_json.string() + " >/dev/null 2>&1";
   const auto t0 = std::chrono::steady_clock::now();
   std::thread walker([&] { EXPECT_EQ(std::system(cmd.c_str()), 0); });
+  // The monitor's time is the game time, which starts running with the walk's PlayOn (sent
+  // when the robot stands still after the beam); the pacing is measured from there.
   double first_time = -1, last_time = -1;
-  int frames = 0;
+  int frames = 0, frames_at_first = 0;
   std::size_t most_moved = 0;  // transforms in the busiest delta
   std::string last;
   while (auto m = monitor.receive()) {
@@ -271,8 +273,11 @@ TEST(ServerProcess, RealTimePacesCyclesAndAMonitorWatchesAWalk) {
     const auto t = m->find("(time ");
     if (t != std::string::npos) {
       const double time = std::stod(m->substr(t + 6));
-      if (first_time < 0) first_time = time;
-      last_time = time;
+      if (first_time < 0 && time > 0) {
+        first_time = time;
+        frames_at_first = frames;
+      }
+      if (first_time >= 0) last_time = time;
     }
     last = *m;
     std::size_t slts = 0;
@@ -291,11 +296,12 @@ TEST(ServerProcess, RealTimePacesCyclesAndAMonitorWatchesAWalk) {
   EXPECT_GT(result["distance_m"].get<double>(), 0.5);  // 3 s of walking at ~0.4 m/s
   // Paced: the simulated time the monitor saw cannot run ahead of the wall clock (sync mode
   // alone runs ~100x faster), and a message arrived every second cycle (25 per simulated s).
+  ASSERT_GT(first_time, 0) << "the game time never started";
   ASSERT_GT(last_time, first_time);
   const double sim_span = last_time - first_time;
   EXPECT_GE(sim_span, 3.0);
   EXPECT_LE(sim_span, wall + 0.1) << "simulated " << sim_span << " s in " << wall << " s of wall time";
-  EXPECT_NEAR(frames / sim_span, 25.0, 3.0);
+  EXPECT_NEAR((frames - frames_at_first) / sim_span, 25.0, 3.0);
   EXPECT_NE(last.find("(RDS 0 1)"), std::string::npos);
   // A walking robot: most of its bodies moved more than 5 mm between two messages, so deltas
   // carry their transforms (a standing one sends none).
