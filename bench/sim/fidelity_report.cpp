@@ -3,8 +3,9 @@
 // --csv DIR, writes one CSV per trace and mode for bench/sim/plot_fidelity.sh.
 //
 // usage: gaitswarm_sim_fidelity_report [FIXTURES_DIR] [--csv DIR] [--exact | --fast]
-//                                      [--no-contact-drift]
-// --no-contact-drift turns off Fast mode's contact drift correction (to measure what it does).
+//                                      [--no-contact-drift] [--no-exact-falls]
+// --no-contact-drift turns off Fast mode's contact drift correction, --no-exact-falls its hand-off
+// of falling robots to dWorldStep (to measure what each does).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -55,7 +56,7 @@ int main(int argc, char** argv) {
   fs::path dir = GAITSWARM_FIXTURES_DIR;
   std::optional<fs::path> csv;
   std::vector<PhysicsMode> modes{PhysicsMode::Exact, PhysicsMode::Fast};
-  bool contact_drift = true;
+  bool contact_drift = true, exact_falls = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--csv" && i + 1 < argc)
@@ -66,6 +67,8 @@ int main(int argc, char** argv) {
       modes = {PhysicsMode::Fast};
     else if (a == "--no-contact-drift")
       contact_drift = false;
+    else if (a == "--no-exact-falls")
+      exact_falls = false;
     else
       dir = a;
   }
@@ -81,6 +84,7 @@ int main(int argc, char** argv) {
       WorldParams params;
       params.physics = mode;
       params.fast_contact_drift = contact_drift;
+      params.fast_exact_falls = exact_falls;
       const auto r = replay_trace(t.string(), params);
       const auto e = compare(r);
       const char* m = mode == PhysicsMode::Exact ? "exact" : "fast";

@@ -52,4 +52,23 @@ plot "$csv/with/squat_open_fast.csv" using 1:6 with points pt 7 ps 0.4 title "re
      "$csv/with/squat_open_fast.csv" using 1:7 with lines lw 1.5 title "fast"
 unset multiplot
 GP
+# Fast mode's hand-off of falls to dWorldStep on fall_backward (docs/simulator.md "Falls in fast mode").
+mkdir -p "$csv/falls_off"
+"$build/bench/sim/gaitswarm_sim_fidelity_report" ${2:+"$2"} --fast --no-exact-falls --csv "$csv/falls_off" > /dev/null
+gnuplot <<GP
+set terminal pngcairo size 1200,500 font ",10" noenhanced
+set output "$root/docs/img/sim_fast_exact_falls.png"
+set datafile missing "nan"
+set multiplot layout 1,2 title "fall_backward, fast mode: recording (points), the fall stepped by the fast stepper / handed to dWorldStep"
+set xlabel "frame (0.02 s)"; set xrange [60:130]
+set ylabel "deg"; set title "torso tilt from ACC"
+plot "$csv/with/fall_backward_fast.csv" using 1:4 with points pt 7 ps 0.5 title "recorded", \
+     "$csv/falls_off/fall_backward_fast.csv" using 1:5 with lines lw 1.5 title "fast, --no-exact-falls", \
+     "$csv/with/fall_backward_fast.csv" using 1:5 with lines lw 1.5 title "fast"
+set ylabel "N"; set title "FRP rf fz"
+plot "$csv/with/fall_backward_fast.csv" using 1:6 with points pt 7 ps 0.5 title "recorded", \
+     "$csv/falls_off/fall_backward_fast.csv" using 1:7 with lines lw 1.5 title "fast, --no-exact-falls", \
+     "$csv/with/fall_backward_fast.csv" using 1:7 with lines lw 1.5 title "fast"
+unset multiplot
+GP
 echo "plots written to docs/img/sim_*.png"

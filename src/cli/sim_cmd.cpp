@@ -38,6 +38,9 @@ void add_sim(CLI::App& app, int& exit_code) {
                   "cheaper, joints/falls as exact, contact forces looser (docs/simulator.md)")
       ->check(CLI::IsMember({"exact", "fast"}))
       ->capture_default_str();
+  sub->add_flag("--no-exact-falls{false}", opts->sim.fast_exact_falls,
+                "fast mode: step falls with the joint-space stepper too (by default a robot tilted "
+                "beyond 30 deg is stepped by dWorldStep until it stands or is moved: the impact as exact)");
   sub->add_flag("--real-time", opts->server.real_time,
                 "pace cycles to 50 Hz wall clock (still waits for (syn))")
       ->capture_default_str();

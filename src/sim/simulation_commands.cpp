@@ -115,6 +115,7 @@ void Simulation::Impl::do_scene(AgentSlot& a, int type) {
   if (!fields[f].world) {
     WorldParams wp;
     wp.physics = params.physics;
+    wp.fast_exact_falls = params.fast_exact_falls;
     fields[f].world = std::make_unique<World>(wp);
   }
   a.field = static_cast<int>(f);

@@ -108,6 +108,9 @@ struct World::Impl {
     std::array<FootState, 4> feet;
     std::optional<PendingPlace> pending;
     detail::FastTree fast;  // Fast mode only
+    // Fast mode: stepped exactly while fallen or falling (WorldParams::fast_exact_falls).
+    bool exact_fall = false;
+    int upright_steps = 0;
     Vector3d last_good_pos{0, 0, 0.45};  // torso centre of the last finite state (divergence guard)
     double last_good_yaw = 0;
     // Hinge angles (blueprint hinge order) as read from ODE at World revision `angles_rev`.
@@ -129,12 +132,47 @@ struct World::Impl {
   long steps = 0;
   long revision = 0;  // bumped whenever bodies move (a step, a placement): invalidates cached angles
   long recoveries = 0;  // divergence-guard resets
+  long exact_fall_steps = 0;  // fast mode: steps taken by dWorldStep (a robot falling or fallen)
   // Fast mode: the ball's tree and this step's contacts (no ODE contact joints are made).
   std::unique_ptr<detail::FastTree> ball_tree;
   std::vector<detail::FastContact> fast_contacts;
   std::vector<detail::FastTree*> fast_trees;
 
   bool fast() const { return params.physics == PhysicsMode::Fast; }
+  bool step_fast = false;  // this step's stepper: fast mode and no robot handed to dWorldStep
+
+  bool any_exact_fall() const {
+    return std::any_of(robots.begin(), robots.end(), [](const auto& kv) { return kv.second.exact_fall; });
+  }
+
+  /// After a dWorldStep in fast mode: the fast stepper's own copies (pose, angles, joint sag,
+  /// contact drift) no longer describe the bodies, so its next step starts cold from ODE.
+  void after_exact_step() {
+    for (auto& [id, r] : robots) {
+      r.fast.warm = false;
+      std::fill(r.fast.sag.begin(), r.fast.sag.end(), Vector3d::Zero());
+      std::fill(r.fast.drift_pos.begin(), r.fast.drift_pos.end(), Vector3d::Zero());
+      std::fill(r.fast.drift_rot.begin(), r.fast.drift_rot.end(), Vector3d::Zero());
+    }
+    if (ball_tree) ball_tree->warm = false;
+  }
+
+  /// Fast mode: hands a robot to dWorldStep when its torso tilts beyond exact_fall_tilt and back
+  /// once it has stood within fast_upright_tilt for fast_upright_steps steps.
+  void update_exact_falls() {
+    if (!params.fast_exact_falls) return;
+    const double enter = std::cos(params.exact_fall_tilt), leave = std::cos(params.fast_upright_tilt);
+    for (auto& [id, r] : robots) {
+      const double up = dBodyGetRotation(r.bodies[0])[10];  // torso z axis . world z = cos(tilt)
+      if (!r.exact_fall) {
+        r.exact_fall = up < enter;
+        r.upright_steps = 0;
+      } else {
+        r.upright_steps = up > leave ? r.upright_steps + 1 : 0;
+        if (r.upright_steps >= params.fast_upright_steps) r.exact_fall = false;
+      }
+    }
+  }
 
   Robot& robot(int id) {
     auto it = robots.find(id);
@@ -179,7 +217,7 @@ struct World::Impl {
       dContact& c = cs[static_cast<std::size_t>(i)];
       // The handler of the geom reported first creates the joint (rcssserver3d's CT_DIRECT call).
       c.surface = detail::combine_surfaces(*ia->surface, *ib->surface);
-      if (fast()) {
+      if (step_fast) {
         detail::FastContact fc{c.geom, c.surface, ba, bb, nullptr};
         if (ia->foot >= 0) {
           auto& foot = robots.at(ia->robot).feet[static_cast<std::size_t>(ia->foot)];
@@ -202,6 +240,7 @@ struct World::Impl {
   void place(Robot& r, const Vector3d& pos, const Matrix3d& m) {
     ++revision;
     r.fast.warm = false;
+    r.exact_fall = false;  // placed at rest: the next step tells whether it still lies
     const Vector3d p0 = to_eigen(dBodyGetPosition(r.bodies[0]));
     for (dBodyID b : r.bodies) {
       const Vector3d p = pos + m * (to_eigen(dBodyGetPosition(b)) - p0);
@@ -484,8 +523,9 @@ void World::step() {
   w.guard();
   if (w.ball != nullptr) Impl::add_drag(w.ball, kDrag, kBallAngularDrag);
   for (auto& [id, r] : w.robots) w.pre_physics(r);
+  w.step_fast = w.fast() && !w.any_exact_fall();
   dSpaceCollide(w.top, &w, &Impl::near_callback);
-  if (w.fast()) {
+  if (w.step_fast) {
     w.fast_trees.clear();
     for (auto& [id, r] : w.robots) w.fast_trees.push_back(&r.fast);
     if (w.ball_tree) w.fast_trees.push_back(w.ball_tree.get());
@@ -495,7 +535,12 @@ void World::step() {
     w.fast_contacts.clear();
   } else {
     dWorldStep(w.world, kStep);
+    if (w.fast()) {
+      w.after_exact_step();
+      ++w.exact_fall_steps;
+    }
   }
+  if (w.fast()) w.update_exact_falls();
   ++w.revision;
   for (auto& [id, r] : w.robots) w.read_feet(r);
   dJointGroupEmpty(w.contacts);
@@ -547,6 +592,8 @@ void World::set_ball(const Eigen::Vector3d& pos, const Eigen::Vector3d& vel) {
 }
 
 long World::divergence_resets() const { return impl_->recoveries; }
+
+long World::exact_fall_steps() const { return impl_->exact_fall_steps; }
 
 double World::time() const { return static_cast<double>(impl_->steps) * nao::kCycle; }
 

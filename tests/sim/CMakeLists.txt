@@ -3,6 +3,7 @@ gaitswarm_test(gaitswarm_sim_tests
   SOURCES
     world_test.cpp
     world_fast_lcp_test.cpp
+    world_fast_falls_test.cpp
     simulation_test.cpp
     monitor_test.cpp
     physics_fidelity_test.cpp

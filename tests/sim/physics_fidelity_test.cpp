@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/trace_replay.hpp"
@@ -60,11 +61,10 @@ TEST(PhysicsFidelity, ExactModeMatchesEveryTrace) {
 }
 
 TEST(PhysicsFidelity, FastModeWithinItsTolerance) {
-  // Fast mode (joint-space stepper) on every trace, falls included: it never diverges, joint angles
-  // within 2 deg, the same falls within 0.2 s, head position within 3 cm. Contact-force and
-  // ACC-tilt deviations are larger than the 2x-exact goal on three traces (the impact frames of
-  // both falls, the weight shift of lean_side; docs/simulator.md "Fast mode"), so those are
-  // bounded here at the levels stated there.
+  // Fast mode on every trace, falls included: it never diverges, joint angles within 2 deg, the
+  // same falls within 0.2 s, head position within 3 cm. Contact forces are off by more than the
+  // 2x-exact goal on one trace (the weight shift of lean_side; docs/simulator.md "Fast mode"), so
+  // they are bounded here at the level stated there.
   for (const auto& t : trace_files()) {
     SCOPED_TRACE(t);
     const TraceErrors e = compare(replay_trace(t, PhysicsMode::Fast));
@@ -76,9 +76,8 @@ TEST(PhysicsFidelity, FastModeWithinItsTolerance) {
       EXPECT_LE(std::abs(*e.fall_rec_s - *e.fall_sim_s), 0.2);
     }
     EXPECT_LE(e.mypos_max, 0.03);
-    const bool falls = e.fall_rec_s.has_value();
-    EXPECT_LE(e.tilt_max_deg, falls ? 35.0 : 5.0);
-    EXPECT_LE(e.frp_max_abs, falls ? 60.0 : 20.0);
+    EXPECT_LE(e.tilt_max_deg, 5.0);
+    EXPECT_LE(e.frp_max_abs, 20.0);
     EXPECT_LE(e.frp_presence_mismatch, 10);
   }
 }
@@ -86,8 +85,9 @@ TEST(PhysicsFidelity, FastModeWithinItsTolerance) {
 TEST(PhysicsFidelity, FastModeMeetsTwiceExactToleranceWhereItClaimsTo) {
   // The traces on which docs/simulator.md states that Fast mode is within twice the exact
   // tolerances in every quantity (joints 2 deg, tilt 4 deg, FRP 20 % or 2 N with the same feet).
-  for (const char* name : {"arms_swing", "head_sweep", "squat", "squat_open", "stand_idle", "stand_idle_type1",
-                           "stand_idle_type2", "stand_idle_type3", "stand_idle_type4", "trainer_move"}) {
+  for (const char* name : {"arms_swing", "fall_backward", "fall_forward", "head_sweep", "squat", "squat_open",
+                           "stand_idle", "stand_idle_type1", "stand_idle_type2", "stand_idle_type3",
+                           "stand_idle_type4", "trainer_move"}) {
     std::string t = GAITSWARM_FIXTURES_DIR;  // appended piecewise: GCC 12 warns (wrongly) on the + chain here
     t += "/traces/";
     t += name;
@@ -112,20 +112,37 @@ TEST(PhysicsFidelity, FastModeJointSagSplitsTheToeLoadAsTheRecording) {
   EXPECT_EQ(e.frp_presence_mismatch, 0);
 }
 
+/// Fast mode's errors on `trace` with the switch `option` on (the default) and off.
+std::pair<TraceErrors, TraceErrors> fast_with_and_without(const char* trace, bool WorldParams::*option) {
+  const std::string t = std::string(GAITSWARM_FIXTURES_DIR) + "/traces/" + trace + ".jsonl";
+  WorldParams params;
+  params.physics = PhysicsMode::Fast;
+  params.*option = true;
+  const TraceErrors with = compare(replay_trace(t, params));
+  params.*option = false;
+  return {with, compare(replay_trace(t, params))};
+}
+
 // Fast mode's contact drift correction (FastTree::drift_pos): while a NAO squats, advancing the
 // leg joints by h times their rates lifts the held feet by a few micrometres per step; without the
 // correction the soles rise into the contact surface layer, the front edge loses contact once per
 // squat and comes back as a single-frame ACC spike of about 12 deg.
 TEST(PhysicsFidelity, FastModeContactDriftKeepsASquattingRobotsFeetDown) {
-  const std::string t = std::string(GAITSWARM_FIXTURES_DIR) + "/traces/squat_open.jsonl";
-  WorldParams params;
-  params.physics = PhysicsMode::Fast;
-  const TraceErrors with = compare(replay_trace(t, params));
-  params.fast_contact_drift = false;
-  const TraceErrors without = compare(replay_trace(t, params));
+  const auto [with, without] = fast_with_and_without("squat_open", &WorldParams::fast_contact_drift);
   EXPECT_LE(with.tilt_max_deg, 1.0);
   EXPECT_LE(with.frp_max_abs, 1.0);
   EXPECT_GT(without.tilt_max_deg, 4.0);  // the switch does what it says
+}
+
+// Fast mode hands a falling robot to dWorldStep (WorldParams::fast_exact_falls): the joint-space
+// stepper keeps every joint exact where ODE's soft rows give, and at the impact on the ground that
+// difference reaches the torso (30 deg of ACC tilt and 58 N in single frames of fall_backward).
+TEST(PhysicsFidelity, FastModeFallsSteppedExactlyMatchTheImpact) {
+  const auto [with, without] = fast_with_and_without("fall_backward", &WorldParams::fast_exact_falls);
+  EXPECT_LE(with.tilt_max_deg, 2.0);
+  EXPECT_LE(with.frp_max_abs, 2.0);
+  EXPECT_GT(without.tilt_max_deg, 10.0);  // the switch does what it says
+  EXPECT_GT(without.frp_max_abs, 20.0);
 }
 
 TEST(PhysicsFidelity, RecordedFramesParse) {

@@ -31,6 +31,7 @@ namespace gaitswarm::sim {
 
 struct SimulationParams {
   PhysicsMode physics = PhysicsMode::Fast;  ///< World stepper
+  bool fast_exact_falls = true;   ///< fast mode: falling robots stepped by dWorldStep (WorldParams)
   bool sync_mode = true;          ///< wait for every agent's (syn) before a cycle
   bool training = false;          ///< beam noise off; mypos/myorien/ballpos in See (fixtures config)
   bool isolated = true;           ///< one World per agent (they never meet); false: one shared field

@@ -41,6 +41,14 @@ struct WorldParams {
   /// Fast mode only: contact rows take back the integration drift of the bodies they hold
   /// (docs/simulator.md "Contact drift"). Off only to measure what it does.
   bool fast_contact_drift = true;
+  /// Fast mode only: a robot whose torso tilts beyond `exact_fall_tilt` is stepped by ODE's
+  /// dWorldStep (exact mode's stepper, the whole field with it) until it is upright again
+  /// (`fast_upright_tilt` for `fast_upright_steps` steps) or placed; docs/simulator.md
+  /// "Falls in fast mode". Off: fast mode steps falls itself.
+  bool fast_exact_falls = true;
+  double exact_fall_tilt = 0.5236;     ///< rad (30 deg)
+  double fast_upright_tilt = 0.2618;   ///< rad (15 deg)
+  int fast_upright_steps = 25;         ///< 0.5 s
 };
 
 /// Force resistance perceptor reading of one foot (or toe) box, in that box's body frame.
@@ -118,6 +126,9 @@ class World {
   /// step: reset upright at rest at the last finite position, with a warning, instead of ODE
   /// aborting the process).
   long divergence_resets() const;
+  /// Fast mode: steps so far that dWorldStep took because a robot was falling or fallen
+  /// (WorldParams::fast_exact_falls).
+  long exact_fall_steps() const;
   /// Simulated time of this world, s (number of steps x 0.02).
   double time() const;
 
