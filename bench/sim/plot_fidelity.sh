@@ -32,43 +32,38 @@ plot "$f" using 1:10 with points pt 7 ps 0.6 title "recorded", "" using 1:11 wit
 unset multiplot
 GP
 done
-# Fast mode's contact drift correction on squat_open (docs/simulator.md "Contact drift").
-mkdir -p "$csv/with" "$csv/without"
-"$build/bench/sim/gaitswarm_sim_fidelity_report" ${2:+"$2"} --fast --csv "$csv/with" > /dev/null
-"$build/bench/sim/gaitswarm_sim_fidelity_report" ${2:+"$2"} --fast --no-contact-drift --csv "$csv/without" > /dev/null
-gnuplot <<GP
+# Fast mode with one of its corrections switched off against the default, on one trace: torso tilt
+# and FRP rf fz, recording as points.
+# usage: compare_fast OPTION TRACE OUTPUT TITLE OFF_LABEL XRANGE TILT_YRANGE FRP_YRANGE
+compare_fast() {
+  local off="$csv/off_${1#--}"
+  mkdir -p "$off"
+  "$build/bench/sim/gaitswarm_sim_fidelity_report" ${fixtures:+"$fixtures"} --fast "$1" --csv "$off" > /dev/null
+  gnuplot <<GP
 set terminal pngcairo size 1200,500 font ",10" noenhanced
-set output "$root/docs/img/sim_fast_contact_drift.png"
+set output "$root/docs/img/$3"
 set datafile missing "nan"
-set multiplot layout 1,2 title "squat_open, fast mode: recording (points), without / with the contact drift correction"
-set xlabel "frame (0.02 s)"; set xrange [50:*]
-set ylabel "deg"; set title "torso tilt from ACC"; set yrange [0:14]
-plot "$csv/with/squat_open_fast.csv" using 1:4 with points pt 7 ps 0.4 title "recorded", \
-     "$csv/without/squat_open_fast.csv" using 1:5 with lines lw 1.5 title "fast, no correction", \
-     "$csv/with/squat_open_fast.csv" using 1:5 with lines lw 1.5 title "fast"
-set ylabel "N"; set title "FRP rf fz"; set yrange [20.5:24]
-plot "$csv/with/squat_open_fast.csv" using 1:6 with points pt 7 ps 0.4 title "recorded", \
-     "$csv/without/squat_open_fast.csv" using 1:7 with lines lw 1.5 title "fast, no correction", \
-     "$csv/with/squat_open_fast.csv" using 1:7 with lines lw 1.5 title "fast"
+set multiplot layout 1,2 title "$4"
+set xlabel "frame (0.02 s)"; set xrange [$6]
+set ylabel "deg"; set title "torso tilt from ACC"; set yrange [$7]
+plot "$csv/fast/$2_fast.csv" using 1:4 with points pt 7 ps 0.4 title "recorded", \
+     "$off/$2_fast.csv" using 1:5 with lines lw 1.5 title "$5", \
+     "$csv/fast/$2_fast.csv" using 1:5 with lines lw 1.5 title "fast"
+set ylabel "N"; set title "FRP rf fz"; set yrange [$8]
+plot "$csv/fast/$2_fast.csv" using 1:6 with points pt 7 ps 0.4 title "recorded", \
+     "$off/$2_fast.csv" using 1:7 with lines lw 1.5 title "$5", \
+     "$csv/fast/$2_fast.csv" using 1:7 with lines lw 1.5 title "fast"
 unset multiplot
 GP
-# Fast mode's hand-off of falls to dWorldStep on fall_backward (docs/simulator.md "Falls in fast mode").
-mkdir -p "$csv/falls_off"
-"$build/bench/sim/gaitswarm_sim_fidelity_report" ${2:+"$2"} --fast --no-exact-falls --csv "$csv/falls_off" > /dev/null
-gnuplot <<GP
-set terminal pngcairo size 1200,500 font ",10" noenhanced
-set output "$root/docs/img/sim_fast_exact_falls.png"
-set datafile missing "nan"
-set multiplot layout 1,2 title "fall_backward, fast mode: recording (points), the fall stepped by the fast stepper / handed to dWorldStep"
-set xlabel "frame (0.02 s)"; set xrange [60:130]
-set ylabel "deg"; set title "torso tilt from ACC"
-plot "$csv/with/fall_backward_fast.csv" using 1:4 with points pt 7 ps 0.5 title "recorded", \
-     "$csv/falls_off/fall_backward_fast.csv" using 1:5 with lines lw 1.5 title "fast, --no-exact-falls", \
-     "$csv/with/fall_backward_fast.csv" using 1:5 with lines lw 1.5 title "fast"
-set ylabel "N"; set title "FRP rf fz"
-plot "$csv/with/fall_backward_fast.csv" using 1:6 with points pt 7 ps 0.5 title "recorded", \
-     "$csv/falls_off/fall_backward_fast.csv" using 1:7 with lines lw 1.5 title "fast, --no-exact-falls", \
-     "$csv/with/fall_backward_fast.csv" using 1:7 with lines lw 1.5 title "fast"
-unset multiplot
-GP
+}
+fixtures=${2:-}
+mkdir -p "$csv/fast"
+"$build/bench/sim/gaitswarm_sim_fidelity_report" ${fixtures:+"$fixtures"} --fast --csv "$csv/fast" > /dev/null
+# docs/simulator.md "Contact drift" and "Falls in fast mode".
+compare_fast --no-contact-drift squat_open sim_fast_contact_drift.png \
+  "squat_open, fast mode: recording (points), without / with the contact drift correction" \
+  "fast, no correction" "50:*" "0:14" "20.5:24"
+compare_fast --no-exact-falls fall_backward sim_fast_exact_falls.png \
+  "fall_backward, fast mode: recording (points), the fall stepped by the fast stepper / handed to dWorldStep" \
+  "fast, --no-exact-falls" "60:130" "*:*" "*:*"
 echo "plots written to docs/img/sim_*.png"
