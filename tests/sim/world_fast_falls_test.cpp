@@ -4,43 +4,26 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "gaitswarm/sim/world.hpp"
+#include "sim/world_test_util.hpp"
 
 namespace gaitswarm::sim {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using test::kDeg;
+using test::lean_forward_command;
+using test::standing_robot;
 
 WorldParams fast_params(bool exact_falls = true) {
-  WorldParams p;
-  p.physics = PhysicsMode::Fast;
+  WorldParams p = test::fast_params();
   p.fast_exact_falls = exact_falls;
   return p;
 }
 
-/// A type-0 NAO beamed to (-3, 0) at rest on the ground, as the fixtures' start-up sequence.
-int standing_robot(World& w) {
-  const int id = w.add_robot(0);
-  w.step();
-  w.step();
-  w.place_robot(id, {-3.0, 0.0, 0.4}, -90.0 * kDeg);
-  for (int i = 0; i < 60; ++i) w.step();
-  return id;
-}
-
-/// Cycle k of the fall_forward script: both ankle pitches +1 rad/s for 15 cycles, then 0.
-void lean_command(World& w, int id, int k) {
-  if (k > 15) return;
-  const double v = k < 15 ? 1.0 : 0.0;
-  w.set_joint_velocity(id, nao::Joint::LAnklePitch, v);
-  w.set_joint_velocity(id, nao::Joint::RAnklePitch, v);
-}
-
 void lean_forward(World& w, int id, int cycles) {
   for (int k = 0; k < cycles; ++k) {
-    lean_command(w, id, k);
+    lean_forward_command(w, id, k);
     w.step();
   }
 }
@@ -67,7 +50,7 @@ TEST(WorldFastFalls, AFallIsSteppedExactlyFromThirtyDegreesAndEndsAsInExactMode)
   for (int k = 0; k < 250; ++k) {
     const double tilt_before = tilt_of(fast, f);
     const long before = fast.exact_fall_steps();
-    lean_command(fast, f, k);
+    lean_forward_command(fast, f, k);
     fast.step();
     const bool was_exact = fast.exact_fall_steps() > before;
     if (was_exact && first_exact < 0) {

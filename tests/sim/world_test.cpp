@@ -6,21 +6,15 @@
 #include <cmath>
 #include <numbers>
 
+#include "sim/world_test_util.hpp"
 
 namespace gaitswarm::sim {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-/// A type-0 NAO beamed to (-3, 0) at rest on the ground, as the fixtures' start-up sequence.
-int standing_robot(World& w, int type = 0) {
-  const int id = w.add_robot(type);
-  w.step();
-  w.step();
-  w.place_robot(id, {-3.0, 0.0, 0.4}, -90.0 * kDeg);
-  for (int i = 0; i < 60; ++i) w.step();
-  return id;
-}
+using test::fast_params;
+using test::kDeg;
+using test::lean_forward_command;
+using test::standing_robot;
 
 TEST(World, BadRobotTypeThrows) {
   World w;
@@ -76,11 +70,7 @@ TEST(World, ForwardLeanFallsForwardAndLiesFaceDown) {
   World w;
   const int id = standing_robot(w);
   for (int k = 0; k < 250; ++k) {
-    if (k <= 15) {
-      const double v = k < 15 ? 1.0 : 0.0;
-      w.set_joint_velocity(id, nao::Joint::LAnklePitch, v);
-      w.set_joint_velocity(id, nao::Joint::RAnklePitch, v);
-    }
+    lean_forward_command(w, id, k);
     w.step();
   }
   const auto s = w.sense(id);
@@ -254,12 +244,6 @@ TEST(World, TotalMassAndStandingHeightsPerType) {
   }
 }
 
-WorldParams fast_params() {
-  WorldParams p;
-  p.physics = PhysicsMode::Fast;
-  return p;
-}
-
 TEST(WorldFast, StaysStandingSixtySeconds) {
   World w(fast_params());
   const int id = standing_robot(w);
@@ -283,11 +267,7 @@ TEST(WorldFast, ForwardLeanFallsForwardAndLiesFaceDown) {
   World w(fast_params());
   const int id = standing_robot(w);
   for (int k = 0; k < 250; ++k) {
-    if (k <= 15) {
-      const double v = k < 15 ? 1.0 : 0.0;
-      w.set_joint_velocity(id, nao::Joint::LAnklePitch, v);
-      w.set_joint_velocity(id, nao::Joint::RAnklePitch, v);
-    }
+    lean_forward_command(w, id, k);
     w.step();
   }
   const auto s = w.sense(id);
