@@ -140,7 +140,17 @@ TEST_F(CompareRun, TinyGaitComparisonWritesCurvesBestWalksAndTables) {
     // the evaluations counted by the run equal the points the curve and best file account for
     EXPECT_EQ(r.at("evaluations").get<long>(), by_alg.at(r.at("algorithm").get<std::string>()).back().evaluations);
     EXPECT_TRUE(r.at("complete").get<bool>());
-    EXPECT_EQ(r.at("failed_evaluations").get<int>(), 0) << "walks near the defaults reset fine";
+    // PCLPSO's walks near the defaults always reset. CMA-ES samples far from them (sigma 0.3 of
+    // each range), and which sampled gait runs on which of the two workers' simulators depends on
+    // timing: now and then one leaves its robot rocking so that both reset attempts of an
+    // evaluation fail (seen once in five clean CI runs; the CMA-ES result differs from run to run,
+    // and a first reset attempt failed in 2 of 8 runs with the simulator of 9402beb too), and the
+    // run scores it at the failure cost.
+    if (r.at("algorithm") == "pclpso") {
+      EXPECT_EQ(r.at("failed_evaluations").get<int>(), 0) << "walks near the defaults reset fine";
+    } else {
+      EXPECT_LE(r.at("failed_evaluations").get<int>(), 2) << "wild CMA-ES samples may fail a reset, rarely";
+    }
   }
   const json& straight = summary.at("protocols").at("pclpso").at("straight");
   EXPECT_EQ(straight.at("trials").get<int>(), 2) << straight.dump(2);
