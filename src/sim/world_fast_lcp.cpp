@@ -1,6 +1,7 @@
 #include "sim/world_fast_lcp.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -54,6 +55,133 @@ class Pivoting {
   std::vector<int> bad_;
   int best_;
   int strikes_ = 3;
+};
+
+/// The soles of solve_velocity_lcp, eliminated: per sole its coordinates' block Kuu (3 x 3), its
+/// coupling B = K_qu on the columns its rows touch, and its right-hand side ru, gathered while K
+/// is assembled (begin, free_row, clamped_row); then K -= B Kuu^-1 B^T and rhs -= B Kuu^-1 ru
+/// (finish), and after the solve u = Kuu^-1 (ru - B^T v) (velocities).
+class SoleElimination {
+ public:
+  void prepare(const Soles* soles, const RowPattern& pattern, int n) {
+    soles_ = soles;
+    count_ = soles == nullptr ? 0 : soles->count();
+    if (count_ == 0) return;
+    if (sole_.size() < static_cast<std::size_t>(count_)) sole_.resize(static_cast<std::size_t>(count_));
+    for (int s = 0; s < count_; ++s) {
+      Sole& so = sole_[static_cast<std::size_t>(s)];
+      so.cols.clear();
+      so.pos.assign(static_cast<std::size_t>(n), -1);
+      for (int g = 0; g < pattern.groups(); ++g) {
+        if (of_group(pattern, g) != s) continue;
+        for (int q = pattern.col_begin[static_cast<std::size_t>(g)]; q < pattern.col_begin[static_cast<std::size_t>(g) + 1]; ++q) {
+          const int col = pattern.cols[static_cast<std::size_t>(q)];
+          if (so.pos[static_cast<std::size_t>(col)] >= 0) continue;
+          so.pos[static_cast<std::size_t>(col)] = 0;
+          so.cols.push_back(col);
+        }
+      }
+      // The contacts of one body share their columns, so this is sorted already but for a second
+      // body (a toe).
+      if (!std::is_sorted(so.cols.begin(), so.cols.end())) std::sort(so.cols.begin(), so.cols.end());
+      for (std::size_t q = 0; q < so.cols.size(); ++q) so.pos[static_cast<std::size_t>(so.cols[q])] = static_cast<int>(q);
+      so.b.resize(3 * so.cols.size());
+      so.bt.resize(3 * so.cols.size());
+    }
+  }
+  int of_group(const RowPattern& pattern, int g) const {
+    return count_ == 0 ? -1 : soles_->of_row[static_cast<std::size_t>(pattern.row_begin[static_cast<std::size_t>(g)])];
+  }
+  /// Each tie's own part: Kuu = (h / cfm_s) I, ru = (h / cfm_s) c_s, B = 0.
+  void begin(double h) {
+    for (int s = 0; s < count_; ++s) {
+      Sole& so = sole_[static_cast<std::size_t>(s)];
+      const double w = h / soles_->cfm[static_cast<std::size_t>(s)];
+      so.kuu = w * Eigen::Matrix3d::Identity();
+      so.ru = w * soles_->c[static_cast<std::size_t>(s)];
+      std::fill(so.b.begin(), so.b.end(), 0.0);
+    }
+  }
+  /// Free row i of sole s with weight w = h / cfm, right-hand side c and its J values jr on the
+  /// group's columns gc[0..nc).
+  void free_row(int s, int i, double w, double c, const double* jr, const int* gc, int nc) {
+    Sole& so = sole_[static_cast<std::size_t>(s)];
+    const Eigen::Vector3d wd = w * soles_->dir[static_cast<std::size_t>(i)];
+    so.kuu.noalias() += wd * soles_->dir[static_cast<std::size_t>(i)].transpose();
+    so.ru += c * wd;
+    double* b = so.b.data();
+    if (static_cast<std::size_t>(nc) == so.cols.size()) {  // the group has all of the sole's columns
+      for (int q = 0; q < nc; ++q) {
+        b[3 * q] += jr[q] * wd.x();
+        b[3 * q + 1] += jr[q] * wd.y();
+        b[3 * q + 2] += jr[q] * wd.z();
+      }
+      return;
+    }
+    for (int q = 0; q < nc; ++q) {
+      double* bp = b + 3 * so.pos[static_cast<std::size_t>(gc[q])];
+      bp[0] += jr[q] * wd.x();
+      bp[1] += jr[q] * wd.y();
+      bp[2] += jr[q] * wd.z();
+    }
+  }
+  /// Clamped row i of sole s carrying the impulse h x.
+  void clamped_row(int s, int i, double hx) {
+    sole_[static_cast<std::size_t>(s)].ru += hx * soles_->dir[static_cast<std::size_t>(i)];
+  }
+  /// K -= B Kuu^-1 B^T (lower triangle), rhs -= B Kuu^-1 ru.
+  void finish(Eigen::MatrixXd& k, Eigen::VectorXd& rhs) {
+    double* kd = k.data();
+    const Eigen::Index ld = k.rows();
+    for (int s = 0; s < count_; ++s) {
+      Sole& so = sole_[static_cast<std::size_t>(s)];
+      so.kinv = so.kuu.inverse();
+      // B Kuu^-1 B^T = (B G)(B G)^T with Kuu^-1 = G G^T.
+      const Eigen::Matrix3d g = Eigen::LLT<Eigen::Matrix3d>(so.kinv).matrixL();
+      const Eigen::Vector3d kru = so.kinv * so.ru;
+      const std::size_t nc = so.cols.size();
+      for (std::size_t a = 0; a < nc; ++a) {
+        const Eigen::Map<const Eigen::RowVector3d> ba(so.b.data() + 3 * a);
+        Eigen::Map<Eigen::RowVector3d>(so.bt.data() + 3 * a) = ba * g;
+        rhs[so.cols[a]] -= ba.dot(kru);
+      }
+      for (std::size_t q = 0; q < nc; ++q) {
+        const double* tq = so.bt.data() + 3 * q;
+        double* kcol = kd + static_cast<Eigen::Index>(so.cols[q]) * ld;
+        for (std::size_t a = q; a < nc; ++a) {
+          const double* ta = so.bt.data() + 3 * a;
+          kcol[so.cols[a]] -= ta[0] * tq[0] + ta[1] * tq[1] + ta[2] * tq[2];
+        }
+      }
+    }
+  }
+  /// Each sole's u for the velocity v.
+  void velocities(const Eigen::VectorXd& v) {
+    for (int s = 0; s < count_; ++s) {
+      Sole& so = sole_[static_cast<std::size_t>(s)];
+      Eigen::Vector3d r = so.ru;
+      for (std::size_t p = 0; p < so.cols.size(); ++p)
+        r -= v[so.cols[p]] * Eigen::Map<const Eigen::Vector3d>(so.b.data() + 3 * p);
+      so.u = so.kinv * r;
+    }
+  }
+  /// Row i's share of the soles' velocity (0 for a row without a sole).
+  double row_velocity(int i, int s) const {
+    return s < 0 ? 0.0 : soles_->dir[static_cast<std::size_t>(i)].dot(sole_[static_cast<std::size_t>(s)].u);
+  }
+
+ private:
+  struct Sole {
+    std::vector<int> cols;   // the columns its rows touch, ascending
+    std::vector<int> pos;    // column -> its index in cols, or -1
+    std::vector<double> b;   // K_qu on those columns, 3 per column
+    std::vector<double> bt;  // B G
+    Eigen::Matrix3d kuu, kinv;
+    Eigen::Vector3d ru, u;
+  };
+  const Soles* soles_ = nullptr;
+  int count_ = 0;
+  std::vector<Sole> sole_;
 };
 
 }  // namespace
@@ -171,7 +299,7 @@ RowPattern RowPattern::of(const Eigen::MatrixXd& j) {
 int solve_velocity_lcp(const Eigen::MatrixXd& hm, const Eigen::VectorXd& p, const Eigen::MatrixXd& j,
                        const RowPattern& pattern, const Eigen::VectorXd& c, const Eigen::VectorXd& cfm,
                        const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, double h, Eigen::VectorXd& v,
-                       Eigen::VectorXd& x) {
+                       Eigen::VectorXd& x, const Soles* soles) {
   const int m = static_cast<int>(c.size());
   x.setZero(m);
   const auto at = [](const std::vector<int>& vec, int i) { return vec[static_cast<std::size_t>(i)]; };
@@ -189,19 +317,24 @@ int solve_velocity_lcp(const Eigen::MatrixXd& hm, const Eigen::VectorXd& p, cons
   thread_local std::vector<double> vals;
   Pivoting piv(m);
   const int max_iterations = 3 * m + 20;
+  thread_local SoleElimination soles_out;
+  soles_out.prepare(soles, pattern, static_cast<int>(hm.rows()));
   // K = H + h J_F^T diag(1/cfm) J_F (lower triangle only: the factorisation reads no more), and
   // the rhs; clamped rows get their bound.
   auto assemble = [&] {
     k_mat = hm;
     rhs = p;
     vals.resize(static_cast<std::size_t>(hm.rows()));  // a group has at most all the columns
+    soles_out.begin(h);
     for (int g = 0; g < groups; ++g) {
       const int cb = at(pattern.col_begin, g);
       const int nc = at(pattern.col_begin, g + 1) - cb;
+      const int sole = soles_out.of_group(pattern, g);
       for (int i = at(pattern.row_begin, g); i < at(pattern.row_begin, g + 1); ++i) {
         const Bound s = piv.state(i);
         if (s != Bound::Free) {
           x[i] = s == Bound::Lo ? lo[i] : hi[i];
+          if (sole >= 0) soles_out.clamped_row(sole, i, h * x[i]);
           continue;
         }
         x[i] = 0.0;
@@ -218,9 +351,11 @@ int solve_velocity_lcp(const Eigen::MatrixXd& hm, const Eigen::VectorXd& p, cons
           double* kcol = kd + static_cast<Eigen::Index>(cq) * ld;
           for (int r = q; r < nc; ++r) kcol[gc[r]] += dq * jr[r];
         }
+        if (sole >= 0) soles_out.free_row(sole, i, d, c[i], jr, gc, nc);
       }
       add_fixed(g, rhs);
     }
+    soles_out.finish(k_mat, rhs);
   };
   // v = K^-1 rhs for the K that `fill` puts in k_mat: positive definite in exact arithmetic; a
   // rounding breakdown of L^T L (which overwrites k_mat) goes to Eigen's LDLT of a fresh copy.
@@ -236,11 +371,14 @@ int solve_velocity_lcp(const Eigen::MatrixXd& hm, const Eigen::VectorXd& p, cons
   };
   for (int it = 0; it < max_iterations; ++it) {
     solve(assemble);
+    soles_out.velocities(v);
     for (int g = 0; g < groups; ++g) {
+      const int s = soles_out.of_group(pattern, g);
       for (int i = at(pattern.row_begin, g); i < at(pattern.row_begin, g + 1); ++i) {
         double jv = 0;
         for (int q = at(pattern.col_begin, g); q < at(pattern.col_begin, g + 1); ++q)
           jv += j(i, at(pattern.cols, q)) * v[at(pattern.cols, q)];
+        jv += soles_out.row_velocity(i, s);
         if (piv.state(i) == Bound::Free) {
           x[i] = (c[i] - jv) / cfm[i];
           piv.check(i, x[i], 0.0, lo[i], hi[i]);

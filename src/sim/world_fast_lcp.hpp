@@ -30,6 +30,25 @@ struct RowPattern {
   static RowPattern of(const Eigen::MatrixXd& j);
 };
 
+/// Series compliance between contact rows and the body they act on (Fast mode's lumped leg
+/// compliance, world_fast.cpp): the rows of sole s act on a massless point that a soft tie of
+/// CFM cfm[s] (isotropic) and right-hand side c[s] holds to the body, u_s = c[s] - cfm[s] x_tie,
+/// so row i's velocity is J_i v + dir[i] . u_s, and the tie carries the rows' force:
+/// u_s = c[s] + cfm[s] sum_i dir[i] x_i. All rows of a group share one sole (or none).
+struct Soles {
+  std::vector<int> of_row;           ///< per row: its sole, or -1
+  std::vector<Eigen::Vector3d> dir;  ///< per row: its direction, world frame
+  std::vector<double> cfm;           ///< per sole: the tie's CFM, m/s per N
+  std::vector<Eigen::Vector3d> c;    ///< per sole: the tie's right-hand side, m/s
+  void reset(int rows) {
+    of_row.assign(static_cast<std::size_t>(rows), -1);
+    dir.assign(static_cast<std::size_t>(rows), Eigen::Vector3d::Zero());
+    cfm.clear();
+    c.clear();
+  }
+  int count() const { return static_cast<int>(cfm.size()); }
+};
+
 /// Factorises the small SPD systems of the stepper (n ~ 28) as A = L^T L in place (Featherstone's
 /// LTL: L lower triangular, eliminated from the last row up): reads the lower triangle of the
 /// column-major `a` and leaves L there (the strict upper triangle is not touched). A joint-space
@@ -58,8 +77,15 @@ int solve_box_lcp(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eige
 /// therefore factors an n x n matrix (28 for a NAO) instead of an m x m one (m ~ 46 rows standing),
 /// no H^-1 is formed, and a row costs only its nonzero columns (a hinge row has one). Returns the
 /// iterations used, or -1 at the iteration limit (v, x from the last, clamped iterate).
+///
+/// With `soles`, each sole adds three massless coordinates u_s (its rows' velocity J_i v + dir_i .
+/// u_s) held by its tie; they are eliminated per sole (a 3 x 3 Schur complement on the sole's
+/// columns), so K keeps its size and sparsity. That is the box LCP of A = J H^-1 J^T +
+/// (diag(cfm) + cfm_s D_s D_s^T) / h, b = (c - D_s c_s - J v_free) / h, D_s stacking the sole's
+/// row directions.
 int solve_velocity_lcp(const Eigen::MatrixXd& hm, const Eigen::VectorXd& p, const Eigen::MatrixXd& j,
                        const RowPattern& pattern, const Eigen::VectorXd& c, const Eigen::VectorXd& cfm, const Eigen::VectorXd& lo,
-                       const Eigen::VectorXd& hi, double h, Eigen::VectorXd& v, Eigen::VectorXd& x);
+                       const Eigen::VectorXd& hi, double h, Eigen::VectorXd& v, Eigen::VectorXd& x,
+                       const Soles* soles = nullptr);
 
 }  // namespace gaitswarm::sim::detail
