@@ -3,9 +3,10 @@
 // --csv DIR, writes one CSV per trace and mode for bench/sim/plot_fidelity.sh.
 //
 // usage: gaitswarm_sim_fidelity_report [FIXTURES_DIR] [--csv DIR] [--exact | --fast]
-//                                      [--no-contact-drift] [--no-exact-falls]
+//                                      [--no-contact-drift] [--no-exact-falls] [--no-leg-compliance]
 // --no-contact-drift turns off Fast mode's contact drift correction, --no-exact-falls its hand-off
-// of falling robots to dWorldStep (to measure what each does).
+// of falling robots to dWorldStep, --no-leg-compliance the legs' soft hinge rows within the step
+// (to measure what each does).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -56,7 +57,7 @@ int main(int argc, char** argv) {
   fs::path dir = GAITSWARM_FIXTURES_DIR;
   std::optional<fs::path> csv;
   std::vector<PhysicsMode> modes{PhysicsMode::Exact, PhysicsMode::Fast};
-  bool contact_drift = true, exact_falls = true;
+  bool contact_drift = true, exact_falls = true, leg_compliance = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--csv" && i + 1 < argc)
@@ -69,6 +70,8 @@ int main(int argc, char** argv) {
       contact_drift = false;
     else if (a == "--no-exact-falls")
       exact_falls = false;
+    else if (a == "--no-leg-compliance")
+      leg_compliance = false;
     else
       dir = a;
   }
@@ -85,6 +88,7 @@ int main(int argc, char** argv) {
       params.physics = mode;
       params.fast_contact_drift = contact_drift;
       params.fast_exact_falls = exact_falls;
+      params.fast_leg_compliance = leg_compliance;
       const auto r = replay_trace(t.string(), params);
       const auto e = compare(r);
       const char* m = mode == PhysicsMode::Exact ? "exact" : "fast";

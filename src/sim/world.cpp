@@ -151,6 +151,7 @@ struct World::Impl {
     for (auto& [id, r] : robots) {
       r.fast.warm = false;
       std::fill(r.fast.sag.begin(), r.fast.sag.end(), Vector3d::Zero());
+      std::fill(r.fast.sag_load.begin(), r.fast.sag_load.end(), Vector3d::Zero());
       std::fill(r.fast.drift_pos.begin(), r.fast.drift_pos.end(), Vector3d::Zero());
       std::fill(r.fast.drift_rot.begin(), r.fast.drift_rot.end(), Vector3d::Zero());
     }
@@ -283,6 +284,7 @@ struct World::Impl {
       dBodyEnable(b);
     }
     std::fill(r.fast.sag.begin(), r.fast.sag.end(), Vector3d::Zero());  // the zero pose has none
+    std::fill(r.fast.sag_load.begin(), r.fast.sag_load.end(), Vector3d::Zero());
     place_upright(r, r.last_good_pos, r.last_good_yaw);
     r.last_vel = Vector3d::Zero();
   }
@@ -531,6 +533,7 @@ void World::step() {
     if (w.ball_tree) w.fast_trees.push_back(w.ball_tree.get());
     detail::FastParams fp{kStep, kGravity, kWorldCfm, dWorldGetERP(w.world), kSurfaceLayer, dInfinity};
     fp.contact_drift = w.params.fast_contact_drift;
+    fp.leg_compliance = w.params.fast_leg_compliance;
     detail::fast_step(fp, w.fast_trees, w.fast_contacts);
     w.fast_contacts.clear();
   } else {

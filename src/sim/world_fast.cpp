@@ -92,6 +92,7 @@ struct Work {
   std::vector<Vector3d> f_ext;   // gravity + accumulated force per body, this step, N
   std::vector<Vector3d> f_cont;  // contact force per body, this step, N
   std::vector<Vector3d> f_sub;   // scratch: force on each subtree from its parent
+  std::vector<Vector3d> f_nsub;  // scratch: the same without the subtree's contact forces
 };
 
 int hinge_dof(int body) { return 5 + body; }
@@ -142,6 +143,7 @@ void resize(Work& w) {
   w.f_ext.resize(n);
   w.f_cont.resize(n);
   w.f_sub.resize(n);
+  w.f_nsub.resize(n);
   w.qd.resize(w.dof);
   w.tau.setZero(w.dof);
 }
@@ -257,12 +259,15 @@ void update_sag(Work& w, const FastParams& prm, const std::vector<Vec6>& vnew, c
     const Vector3d r = w.x[iu] - w.o;
     const Vector3d v0 = point_velocity(w.vel[iu], r);
     const Vector3d v1 = point_velocity(vnew[iu], r) + corr;
-    w.f_sub[iu] = t.mass[iu] * (v1 - v0) / h - w.f_ext[iu] - w.f_cont[iu];
+    w.f_nsub[iu] = t.mass[iu] * (v1 - v0) / h - w.f_ext[iu];
+    w.f_sub[iu] = w.f_nsub[iu] - w.f_cont[iu];
   }
   for (int i = w.n - 1; i >= 1; --i) {
     const auto iu = static_cast<std::size_t>(i);
     const auto p = static_cast<std::size_t>(t.parent[iu]);
     w.f_sub[p] += w.f_sub[iu];
+    w.f_nsub[p] += w.f_nsub[iu];
+    t.sag_load[iu - 1] = w.f_nsub[iu];
     Vector3d& e = t.sag[iu - 1];
     e = keep * e - gain * (w.rot[p].transpose() * w.f_sub[iu]);
   }
@@ -479,6 +484,62 @@ struct StepScratch {
 };
 thread_local StepScratch t_scratch;
 thread_local Rows t_rows;
+thread_local Soles t_soles;
+
+/// Which of the island's soles the ground contacts of `body` (> 0) act through: one per branch of
+/// the tree (a leg), at the deepest body that all of its contacts this step hang from.
+/// Why: ODE's hinge rows are soft within a step too (u = CFM * force per row), and the rows in
+/// series between a foot and the torso, 6 * 1e-5 m/s per N, are more compliant than the foot's
+/// four contacts (1e-4 / 4). Where the load moves between the feet (a landing) that decides the
+/// split in the step; the joint sag (FastTree::sag) gives the same yield, but one step later.
+struct SoleOf {
+  const Work* w;
+  int top, at;
+};
+int sole_of(std::vector<SoleOf>& soles, const Work& w, int body) {
+  const std::vector<int>& parent = w.tree->parent;
+  auto up = [&](int i) { return parent[static_cast<std::size_t>(i)]; };
+  int top = body;
+  while (up(top) > 0) top = up(top);
+  for (std::size_t s = 0; s < soles.size(); ++s) {
+    SoleOf& so = soles[s];
+    if (so.w != &w || so.top != top) continue;
+    auto depth = [&](int i) {
+      int d = 0;
+      for (; i > 0; i = up(i)) ++d;
+      return d;
+    };
+    int a = so.at, b = body, da = depth(a), db = depth(b);
+    for (; da > db; --da) a = up(a);
+    for (; db > da; --db) b = up(b);
+    while (a != b) {
+      a = up(a);
+      b = up(b);
+    }
+    so.at = a;
+    return static_cast<int>(s);
+  }
+  soles.push_back({&w, top, body});
+  return static_cast<int>(soles.size()) - 1;
+}
+
+/// The tie of each sole: CFM of the hinge rows in series (world CFM each, linear rows; the angular
+/// rows' share, CFM times the lever arm squared, is left out) and the sag's change that the
+/// contacts do not decide, sum over the chain of -ERP e / h - CFM F_rest (FastTree::sag_load).
+void sole_ties(const std::vector<SoleOf>& in, Soles& soles, const FastParams& prm) {
+  for (const SoleOf& so : in) {
+    const FastTree& t = *so.w->tree;
+    Vector3d c(0, 0, 0);
+    int hinges = 0;
+    for (int k = so.at; k >= 1; k = t.parent[static_cast<std::size_t>(k)], ++hinges) {
+      const auto ku = static_cast<std::size_t>(k);
+      const Matrix3d& rp = so.w->rot[static_cast<std::size_t>(t.parent[ku])];
+      c -= prm.world_erp / prm.step * (rp * t.sag[ku - 1]) + prm.world_cfm * t.sag_load[ku - 1];
+    }
+    soles.cfm.push_back(hinges * prm.world_cfm);
+    soles.c.push_back(c);
+  }
+}
 
 const FastBodyRef* ref_of(dBodyID b) { return b == nullptr ? nullptr : static_cast<const FastBodyRef*>(dBodyGetData(b)); }
 
@@ -495,6 +556,10 @@ void step_island(Island& isl, const FastParams& prm, double world_cfm, double wo
   for (FastContact* c : isl.contacts) m += 1 + friction_rows(c->surface);
   rows.reset(m, cols);
   for (Work* w : isl.works) hinge_rows(*w, rows, prm, world_cfm, false);
+  const bool with_soles = prm.leg_compliance && prm.joint_sag && world_cfm > 0;
+  thread_local std::vector<SoleOf> sole_list;
+  sole_list.clear();
+  if (with_soles) t_soles.reset(m);
 
   struct ContactRows {
     FastContact* c;
@@ -580,6 +645,13 @@ void step_island(Island& isl, const FastParams& prm, double world_cfm, double wo
       }
     }
     rows.pattern.close_group(k);
+    if (with_soles && w1 != nullptr && w2 == nullptr && r1->index > 0) {
+      const int so = sole_of(sole_list, *w1, r1->index);
+      for (int q = 0; q < k; ++q) {
+        t_soles.of_row[static_cast<std::size_t>(cr.first + q)] = so;
+        t_soles.dir[static_cast<std::size_t>(cr.first + q)] = cr.dir[q];
+      }
+    }
     crow.push_back(cr);
   }
 
@@ -595,7 +667,9 @@ void step_island(Island& isl, const FastParams& prm, double world_cfm, double wo
       hm.block(w->offset, w->offset, w->dof, w->dof) = w->h_mat;
       p.segment(w->offset, w->dof).noalias() = w->h_mat * w->qd + h * w->tau;
     }
-    solve_velocity_lcp(hm, p, rows.j, rows.pattern, rows.c, rows.cfm, rows.lo, rows.hi, h, qd, lambda);
+    if (!sole_list.empty()) sole_ties(sole_list, t_soles, prm);
+    solve_velocity_lcp(hm, p, rows.j, rows.pattern, rows.c, rows.cfm, rows.lo, rows.hi, h, qd, lambda,
+                       sole_list.empty() ? nullptr : &t_soles);
   } else {
     for (Work* w : isl.works) {
       w->llt.compute(w->h_mat);
@@ -695,6 +769,7 @@ void build_fast_tree(FastTree& tree, const std::vector<dBodyID>& bodies, const s
   tree.steps_left.assign(n, dBodyGetAutoDisableSteps(bodies[0]));
   tree.disabled_by_us.assign(n, 0);
   tree.sag.assign(n - 1, Eigen::Vector3d::Zero());
+  tree.sag_load.assign(n - 1, Eigen::Vector3d::Zero());
   tree.drift_pos.assign(n, Eigen::Vector3d::Zero());
   tree.drift_rot.assign(n, Eigen::Vector3d::Zero());
   tree.idle_steps = dBodyGetAutoDisableSteps(bodies[0]);

@@ -14,8 +14,10 @@
 /// rows with soft ERP/CFM, slip and surface layer, all CFM and right-hand sides scaled by 1/h),
 /// ODE's implicit gyroscopic torque, ODE's auto-disable rules and island auto-enable through
 /// contacts, and dJointFeedback-style contact forces. What differs is the discretisation of the
-/// joint constraints (exact instead of soft, ERP-stabilised rows), so trajectories agree with
-/// Exact mode to within the tolerances in docs/simulator.md "Fast mode", not bit for bit.
+/// joint constraints (exact instead of soft, ERP-stabilised rows; their give is modelled by the
+/// joint sag and, within the step, by the legs' compliance at the ground contacts), so
+/// trajectories agree with Exact mode to within the tolerances in docs/simulator.md "Fast mode",
+/// not bit for bit.
 
 #include <ode/ode.h>
 
@@ -72,6 +74,10 @@ struct FastTree {
   /// that sag as a state, e <- (1 - ERP) e - h CFM F, the same recursion as ODE's joint error,
   /// with F the force the parent exerts on the child's subtree in the step.
   std::vector<Eigen::Vector3d> sag;
+  /// Per hinge: the force the parent exerted on the child's subtree in the last step, without the
+  /// subtree's contact forces (world frame, N): the part of the sag's next change that the
+  /// contacts do not decide (FastParams::leg_compliance).
+  std::vector<Eigen::Vector3d> sag_load;
   /// Per body held by contacts in the last step: how far the step's integration moved it beyond
   /// what its new velocity says (centre, m; rotation vector, rad). Advancing the joint angles by h
   /// times their rates moves a body along the arc those rates sweep, so a foot that the contact
@@ -108,6 +114,9 @@ struct FastParams {
   double max_correcting_vel = 1e300;  ///< contact correcting-velocity cap, m/s
   bool joint_sag = true;        ///< model the soft hinge rows' positional sag (FastTree::sag)
   bool contact_drift = true;    ///< contact rows take back held bodies' drift (FastTree::drift_pos)
+  /// Within the step, contacts with the ground see the soft hinge rows between their body and the
+  /// root (the sag's change, lumped at the contacts: world_fast.cpp `sole_of`); needs joint_sag.
+  bool leg_compliance = true;
 };
 
 /// Steps the trees one time step: auto-disable, islands (trees joined by contacts), joint-space

@@ -60,44 +60,24 @@ TEST(PhysicsFidelity, ExactModeMatchesEveryTrace) {
   for (const auto& t : trace_files()) expect_within(t, PhysicsMode::Exact, {1.0, 2.0, 0.1});
 }
 
-TEST(PhysicsFidelity, FastModeWithinItsTolerance) {
-  // Fast mode on every trace, falls included: it never diverges, joint angles within 2 deg, the
-  // same falls within 0.2 s, head position within 3 cm. Contact forces are off by more than the
-  // 2x-exact goal on one trace (the weight shift of lean_side; docs/simulator.md "Fast mode"), so
-  // they are bounded here at the level stated there.
+TEST(PhysicsFidelity, FastModeWithinTwiceTheExactTolerances) {
+  // Fast mode on every trace, falls included (docs/simulator.md "Fast mode"): it never diverges,
+  // and it is within twice the exact tolerances in every quantity: joints 2 deg, tilt 4 deg, foot
+  // forces 20 % or 2 N with the same feet in contact, falls within 0.2 s; head position within 3 cm.
   for (const auto& t : trace_files()) {
     SCOPED_TRACE(t);
     const TraceErrors e = compare(replay_trace(t, PhysicsMode::Fast));
     EXPECT_TRUE(e.finite);
     EXPECT_GT(e.frames, 200);
     EXPECT_LE(e.joint_max_deg, 2.0) << "first frame over 1 deg: " << e.first_joint_divergence;
+    EXPECT_LE(e.tilt_max_deg, 4.0);
+    EXPECT_EQ(e.frp_out_of_twice_tol, 0) << "max |dfz| " << e.frp_max_abs << " N";
+    EXPECT_EQ(e.frp_presence_mismatch, 0);
     EXPECT_EQ(e.fall_rec_s.has_value(), e.fall_sim_s.has_value());
     if (e.fall_rec_s && e.fall_sim_s) {
       EXPECT_LE(std::abs(*e.fall_rec_s - *e.fall_sim_s), 0.2);
     }
     EXPECT_LE(e.mypos_max, 0.03);
-    EXPECT_LE(e.tilt_max_deg, 5.0);
-    EXPECT_LE(e.frp_max_abs, 20.0);
-    EXPECT_LE(e.frp_presence_mismatch, 10);
-  }
-}
-
-TEST(PhysicsFidelity, FastModeMeetsTwiceExactToleranceWhereItClaimsTo) {
-  // The traces on which docs/simulator.md states that Fast mode is within twice the exact
-  // tolerances in every quantity (joints 2 deg, tilt 4 deg, FRP 20 % or 2 N with the same feet).
-  for (const char* name : {"arms_swing", "fall_backward", "fall_forward", "head_sweep", "squat", "squat_open",
-                           "stand_idle", "stand_idle_type1", "stand_idle_type2", "stand_idle_type3",
-                           "stand_idle_type4", "trainer_move"}) {
-    std::string t = GAITSWARM_FIXTURES_DIR;  // appended piecewise: GCC 12 warns (wrongly) on the + chain here
-    t += "/traces/";
-    t += name;
-    t += ".jsonl";
-    SCOPED_TRACE(t);
-    const TraceErrors e = compare(replay_trace(t, PhysicsMode::Fast));
-    EXPECT_LE(e.joint_max_deg, 2.0);
-    EXPECT_LE(e.tilt_max_deg, 4.0);
-    EXPECT_EQ(e.frp_out_of_twice_tol, 0) << "max |dfz| " << e.frp_max_abs << " N";
-    EXPECT_EQ(e.frp_presence_mismatch, 0);
   }
 }
 
@@ -143,6 +123,19 @@ TEST(PhysicsFidelity, FastModeFallsSteppedExactlyMatchTheImpact) {
   EXPECT_LE(with.frp_max_abs, 2.0);
   EXPECT_GT(without.tilt_max_deg, 10.0);  // the switch does what it says
   EXPECT_GT(without.frp_max_abs, 20.0);
+}
+
+// Fast mode's leg compliance within the step (FastParams::leg_compliance): when lean_side's lifted
+// foot lands (frame 314), ODE's soft hinge rows in series between foot and torso give within the
+// step, and the landing foot takes 14 N of the load; with joints rigid within the step it took
+// 29 N, and the split stayed 2-3.6 N off for the next frames.
+TEST(PhysicsFidelity, FastModeLegComplianceSplitsALandingAsTheRecording) {
+  const auto [with, without] = fast_with_and_without("lean_side", &WorldParams::fast_leg_compliance);
+  EXPECT_EQ(with.frp_out_of_twice_tol, 0) << "max |dfz| " << with.frp_max_abs << " N";
+  EXPECT_LE(with.frp_max_abs, 2.5);
+  EXPECT_EQ(with.frp_presence_mismatch, 0);
+  EXPECT_GT(without.frp_max_abs, 10.0);  // the switch does what it says
+  EXPECT_GT(without.frp_out_of_twice_tol, 0);
 }
 
 TEST(PhysicsFidelity, RecordedFramesParse) {

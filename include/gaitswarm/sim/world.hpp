@@ -41,6 +41,9 @@ struct WorldParams {
   /// Fast mode only: contact rows take back the integration drift of the bodies they hold
   /// (docs/simulator.md "Contact drift"). Off only to measure what it does.
   bool fast_contact_drift = true;
+  /// Fast mode only: ground contacts see the soft hinge rows between their body and the torso
+  /// within the step (docs/simulator.md "Leg compliance"). Off only to measure what it does.
+  bool fast_leg_compliance = true;
   /// Fast mode only: a robot whose torso tilts beyond `exact_fall_tilt` is stepped by ODE's
   /// dWorldStep (exact mode's stepper, the whole field with it) until it is upright again
   /// (`fast_upright_tilt` for `fast_upright_steps` steps) or placed; docs/simulator.md
