@@ -33,10 +33,11 @@ unset multiplot
 GP
 done
 # Fast mode with one of its corrections switched off against the default, on one trace: torso tilt
-# and FRP rf fz, recording as points.
-# usage: compare_fast OPTION TRACE OUTPUT TITLE OFF_LABEL XRANGE TILT_YRANGE FRP_YRANGE
+# (or, with LEFT = lf, FRP lf fz) and FRP rf fz, recording as points.
+# usage: compare_fast OPTION TRACE OUTPUT TITLE OFF_LABEL XRANGE LEFT_YRANGE FRP_YRANGE [LEFT]
 compare_fast() {
-  local off="$csv/off_${1#--}"
+  local off="$csv/off_${1#--}" lrec=4 lsim=5 lunit=deg ltitle="torso tilt from ACC"
+  if [ "${9:-tilt}" = lf ]; then lrec=8 lsim=9 lunit=N ltitle="FRP lf fz"; fi
   mkdir -p "$off"
   "$build/bench/sim/gaitswarm_sim_fidelity_report" ${fixtures:+"$fixtures"} --fast "$1" --csv "$off" > /dev/null
   gnuplot <<GP
@@ -45,10 +46,10 @@ set output "$root/docs/img/$3"
 set datafile missing "nan"
 set multiplot layout 1,2 title "$4"
 set xlabel "frame (0.02 s)"; set xrange [$6]
-set ylabel "deg"; set title "torso tilt from ACC"; set yrange [$7]
-plot "$csv/fast/$2_fast.csv" using 1:4 with points pt 7 ps 0.4 title "recorded", \
-     "$off/$2_fast.csv" using 1:5 with lines lw 1.5 title "$5", \
-     "$csv/fast/$2_fast.csv" using 1:5 with lines lw 1.5 title "fast"
+set ylabel "$lunit"; set title "$ltitle"; set yrange [$7]
+plot "$csv/fast/$2_fast.csv" using 1:$lrec with points pt 7 ps 0.4 title "recorded", \
+     "$off/$2_fast.csv" using 1:$lsim with lines lw 1.5 title "$5", \
+     "$csv/fast/$2_fast.csv" using 1:$lsim with lines lw 1.5 title "fast"
 set ylabel "N"; set title "FRP rf fz"; set yrange [$8]
 plot "$csv/fast/$2_fast.csv" using 1:6 with points pt 7 ps 0.4 title "recorded", \
      "$off/$2_fast.csv" using 1:7 with lines lw 1.5 title "$5", \
@@ -59,11 +60,14 @@ GP
 fixtures=${2:-}
 mkdir -p "$csv/fast"
 "$build/bench/sim/gaitswarm_sim_fidelity_report" ${fixtures:+"$fixtures"} --fast --csv "$csv/fast" > /dev/null
-# docs/simulator.md "Contact drift" and "Falls in fast mode".
+# docs/simulator.md "Contact drift", "Falls in fast mode" and "Leg compliance".
 compare_fast --no-contact-drift squat_open sim_fast_contact_drift.png \
   "squat_open, fast mode: recording (points), without / with the contact drift correction" \
   "fast, no correction" "50:*" "0:14" "20.5:24"
 compare_fast --no-exact-falls fall_backward sim_fast_exact_falls.png \
   "fall_backward, fast mode: recording (points), the fall stepped by the fast stepper / handed to dWorldStep" \
   "fast, --no-exact-falls" "60:130" "*:*" "*:*"
+compare_fast --no-leg-compliance lean_side sim_fast_leg_compliance.png \
+  "lean_side, fast mode: recording (points), joints rigid within the step / the legs' soft rows at the contacts" \
+  "fast, --no-leg-compliance" "295:345" "*:*" "*:*" lf
 echo "plots written to docs/img/sim_*.png"
