@@ -2,7 +2,7 @@
 gaitswarm_library(sim
   SOURCES
     world.cpp
-    world_fast.cpp world_fast_lcp.cpp
+    world_fast.cpp world_fast_lcp.cpp world_fast_tree.cpp
     nao_body.cpp
     contact.cpp
     # server side: game state, vision, referee, monitor, simulation
