@@ -71,11 +71,15 @@ fail() {
   exit 1
 }
 
-# A TCP port nothing listens on now (the daemons need fixed ports in slurm.conf).
+# A TCP port no socket uses now, in any state, and not one of the ports in $1 (the daemons need
+# fixed ports in slurm.conf). Taken below the kernel's ephemeral range, so that no outgoing
+# connection can take it between this check and the daemon's bind.
 free_port() {
-  local p
-  for p in $(shuf -i 20000-40000 -n 50); do
-    ss -Hltn "sport = :$p" | grep -q . || { echo "$p"; return; }
+  local p lo_eph
+  read -r lo_eph _ </proc/sys/net/ipv4/ip_local_port_range
+  for p in $(shuf -i 20000-$((lo_eph - 1)) -n 50); do
+    case " ${1:-} " in *" $p "*) continue ;; esac
+    ss -Htan "sport = :$p" | grep -q . || { echo "$p"; return; }
   done
   return 1
 }
@@ -98,7 +102,7 @@ done
 
 # ---- slurm.conf ----
 host=$(hostname -s)
-ctld_port=$(free_port) && d_port=$(free_port) || fail "no free port for slurmctld/slurmd"
+ctld_port=$(free_port) && d_port=$(free_port "$ctld_port") || fail "no free port for slurmctld/slurmd"
 cpus=16  # declared, not real (config_overrides): every role is a one-CPU step
 mkdir -p "$work/etc" "$work/state" "$work/spool"
 export SLURM_CONF="$work/etc/slurm.conf"
