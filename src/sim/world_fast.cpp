@@ -7,7 +7,6 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
-#include <stdexcept>
 
 #include "sim/world_fast_lcp.hpp"
 #include "sim/world_fast_tree.hpp"

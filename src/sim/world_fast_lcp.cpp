@@ -1,7 +1,6 @@
 #include "sim/world_fast_lcp.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -109,17 +108,8 @@ class SoleElimination {
     const Eigen::Vector3d wd = w * soles_->dir[static_cast<std::size_t>(i)];
     so.kuu.noalias() += wd * soles_->dir[static_cast<std::size_t>(i)].transpose();
     so.ru += c * wd;
-    double* b = so.b.data();
-    if (static_cast<std::size_t>(nc) == so.cols.size()) {  // the group has all of the sole's columns
-      for (int q = 0; q < nc; ++q) {
-        b[3 * q] += jr[q] * wd.x();
-        b[3 * q + 1] += jr[q] * wd.y();
-        b[3 * q + 2] += jr[q] * wd.z();
-      }
-      return;
-    }
     for (int q = 0; q < nc; ++q) {
-      double* bp = b + 3 * so.pos[static_cast<std::size_t>(gc[q])];
+      double* bp = so.b.data() + 3 * so.pos[static_cast<std::size_t>(gc[q])];
       bp[0] += jr[q] * wd.x();
       bp[1] += jr[q] * wd.y();
       bp[2] += jr[q] * wd.z();
@@ -135,14 +125,13 @@ class SoleElimination {
     const Eigen::Index ld = k.rows();
     for (int s = 0; s < count_; ++s) {
       Sole& so = sole_[static_cast<std::size_t>(s)];
-      so.kinv = so.kuu.inverse();
-      // B Kuu^-1 B^T = (B G)(B G)^T with Kuu^-1 = G G^T.
-      const Eigen::Matrix3d g = Eigen::LLT<Eigen::Matrix3d>(so.kinv).matrixL();
-      const Eigen::Vector3d kru = so.kinv * so.ru;
+      // B Kuu^-1 B^T = (L^-1 B^T)^T (L^-1 B^T) with Kuu = L L^T.
+      so.llt.compute(so.kuu);
+      const Eigen::Vector3d kru = so.llt.solve(so.ru);
       const std::size_t nc = so.cols.size();
       for (std::size_t a = 0; a < nc; ++a) {
-        const Eigen::Map<const Eigen::RowVector3d> ba(so.b.data() + 3 * a);
-        Eigen::Map<Eigen::RowVector3d>(so.bt.data() + 3 * a) = ba * g;
+        const Eigen::Map<const Eigen::Vector3d> ba(so.b.data() + 3 * a);
+        Eigen::Map<Eigen::Vector3d>(so.bt.data() + 3 * a) = so.llt.matrixL().solve(ba);
         rhs[so.cols[a]] -= ba.dot(kru);
       }
       for (std::size_t q = 0; q < nc; ++q) {
@@ -162,7 +151,7 @@ class SoleElimination {
       Eigen::Vector3d r = so.ru;
       for (std::size_t p = 0; p < so.cols.size(); ++p)
         r -= v[so.cols[p]] * Eigen::Map<const Eigen::Vector3d>(so.b.data() + 3 * p);
-      so.u = so.kinv * r;
+      so.u = so.llt.solve(r);
     }
   }
   /// Row i's share of the soles' velocity (0 for a row without a sole).
@@ -175,8 +164,9 @@ class SoleElimination {
     std::vector<int> cols;   // the columns its rows touch, ascending
     std::vector<int> pos;    // column -> its index in cols, or -1
     std::vector<double> b;   // K_qu on those columns, 3 per column
-    std::vector<double> bt;  // B G
-    Eigen::Matrix3d kuu, kinv;
+    std::vector<double> bt;  // L^-1 B^T, 3 per column
+    Eigen::Matrix3d kuu;
+    Eigen::LLT<Eigen::Matrix3d> llt;  // of kuu
     Eigen::Vector3d ru, u;
   };
   const Soles* soles_ = nullptr;

@@ -132,7 +132,6 @@ void read_state(Work& w) {
 
 }  // namespace
 
-/// Takes the tree's state and builds H and the free generalised force.
 void prepare(Work& w, const FastParams& prm) {
   FastTree& t = *w.tree;
   if (t.warm && w.owner == &t && w.stamp == t.stamp) {
@@ -238,8 +237,6 @@ void update_sag(Work& w, const FastParams& prm, const std::vector<Vec6>& vnew, c
 
 }  // namespace
 
-/// Writes the new state (generalised velocity w.qd) back to ODE: integration as dxStepBody does
-/// for the root, joint angles advanced by h * rate, child poses and velocities from kinematics.
 void integrate(Work& w, const FastParams& prm) {
   const FastTree& t = *w.tree;
   const double h = prm.step;
