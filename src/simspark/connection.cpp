@@ -28,6 +28,7 @@ Connection::Connection(ConnectionOptions options) : opt_(std::move(options)) {
   if (opt_.reconnect.attempts < 0 || opt_.reconnect.factor < 1.0)
     throw std::invalid_argument("reconnect: attempts >= 0 and factor >= 1 required");
   if (opt_.placement_frames < 1) throw std::invalid_argument("placement_frames must be >= 1");
+  if (opt_.max_bad_frames < 0) throw std::invalid_argument("max_bad_frames must be >= 0");
   impl_ = std::make_unique<Impl>(opt_.max_frame_size);
 }
 
@@ -140,15 +141,34 @@ std::error_code Connection::receive_frame_text(std::string_view frame, Perceptio
   ++frames_;
   if (Status s = decode_perception(last_frame_, out, impl_->doc))
     return fail(s.code, "decoding sense frame at byte " + std::to_string(s.offset));
+  if (out.dropped > 0) {
+    dropped_ += static_cast<std::uint64_t>(out.dropped);
+    logger("simspark")->debug("frame {}: dropped {} unusable element(s), the first: {}", frames_,
+                              out.dropped, out.first_dropped.to_string());
+  }
   return {};
 }
 
 std::error_code Connection::receive(Perception& out) { return receive(out, opt_.read_timeout); }
 
 std::error_code Connection::receive(Perception& out, milliseconds timeout) {
-  std::string_view frame;
-  if (auto ec = impl_->channel.read_frame(frame, timeout)) return fail(ec, "receiving sense frame");
-  return receive_frame_text(frame, out);
+  for (int bad = 0;;) {
+    std::string_view frame;
+    if (auto ec = impl_->channel.read_frame(frame, timeout)) return fail(ec, "receiving sense frame");
+    const std::error_code ec = receive_frame_text(frame, out);
+    if (!ec) return ec;
+    ++skipped_;
+    if (++bad > opt_.max_bad_frames) {
+      return fail(ec, std::to_string(bad) + " sense frame(s) in a row could not be decoded, the last: " +
+                          last_error_);
+    }
+    logger("simspark")->warn("skipping sense frame {} ({}; {} in a row, at most {}): {:.200}", frames_,
+                             last_error_, bad, opt_.max_bad_frames, last_frame_);
+    //  The server waits for this frame's reply in sync mode: a bare (syn) keeps the cycle going.
+    if (opt_.sync_mode) {
+      if (auto wec = impl_->channel.write_frame("(syn)", timeout)) return fail(wec, "sending (syn)");
+    }
+  }
 }
 
 std::error_code Connection::send(std::span<const AgentCommand> cmds) {

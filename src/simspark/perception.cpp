@@ -79,7 +79,7 @@ Status decode_gs(SexpNode pred, Perception& out) {
       } else if (t == "right") {
         g.team = TeamSide::Right;
       } else {
-        return {Errc::bad_value, c.offset()};
+        out.note_dropped({Errc::bad_value, c.offset()});  // an unknown side: the field is dropped
       }
     } else if (h == "sl" || h == "sr") {
       int score = 0;
@@ -97,7 +97,8 @@ Status decode_gs(SexpNode pred, Perception& out) {
   return {};
 }
 
-// (hear [TEAM] TIME self|DIR MSG)
+// (hear [TEAM] TIME self|DIR MSG). Malformed content is reported to the caller, which drops the
+// entry (a message is never worth the frame).
 Status decode_hear(SexpNode pred, Perception& out) {
   SexpNode a[4];
   std::size_t n = 0;
@@ -239,6 +240,38 @@ Status decode_player(SexpNode entry, Vision& v) {
   return {};
 }
 
+// One See element into `v`. An error here concerns this element only: decode_see drops it.
+Status decode_see_item(SexpNode c, Vision& v) {
+  const std::string_view h = c.head();
+  if (const auto lm = landmark_from_name(h)) {
+    SeenLandmark s{*lm, {}};
+    if (Status st = read_polar(c.first().next(), s.pol)) return st;
+    v.objects.emplace_back(s);
+  } else if (h == "P") {
+    return decode_player(c, v);
+  } else if (h == "L") {
+    SeenLine l;
+    const SexpNode a = c.first().next();
+    if (!a || !a.next()) return {Errc::missing_field, c.offset()};
+    if (Status st = read_polar(a, l.begin)) return st;
+    if (Status st = read_polar(a.next(), l.end)) return st;
+    v.lines.push_back(l);
+  } else if (h == "mypos" || h == "ballpos") {
+    Eigen::Vector3d p;
+    if (Status st = read_vec3(c, p)) return st;
+    (h == "mypos" ? v.mypos : v.ballpos) = p;
+  } else if (h == "myorien") {
+    double deg = 0.0;
+    if (Status st = read_numbers(c.first().next(), &deg, 1, c.offset())) return st;
+    v.myorien = deg * kDegToRad;
+  }
+  return {};
+}
+
+// See: a vision object, line or ground-truth entry with a non-finite or unusable value is dropped
+// alone (counted in Perception::dropped), never the frame: rcssserver3d 0.7.3 sends
+// `(pol nan nan nan)` for a line endpoint on some vision cycles while a robot walks
+// (fixtures messages/vision_nan_line.txt).
 Status decode_see(SexpNode pred, Perception& out) {
   if (!out.see) {
     out.see.emplace();
@@ -248,29 +281,7 @@ Status decode_see(SexpNode pred, Perception& out) {
   Vision& v = *out.see;
   for (SexpNode c = pred.first().next(); c; c = c.next()) {
     if (!c.is_list()) continue;
-    const std::string_view h = c.head();
-    if (const auto lm = landmark_from_name(h)) {
-      SeenLandmark s{*lm, {}};
-      if (Status st = read_polar(c.first().next(), s.pol)) return st;
-      v.objects.emplace_back(s);
-    } else if (h == "P") {
-      if (Status st = decode_player(c, v)) return st;
-    } else if (h == "L") {
-      SeenLine l;
-      const SexpNode a = c.first().next();
-      if (!a || !a.next()) return {Errc::missing_field, c.offset()};
-      if (Status st = read_polar(a, l.begin)) return st;
-      if (Status st = read_polar(a.next(), l.end)) return st;
-      v.lines.push_back(l);
-    } else if (h == "mypos" || h == "ballpos") {
-      Eigen::Vector3d p;
-      if (Status st = read_vec3(c, p)) return st;
-      (h == "mypos" ? v.mypos : v.ballpos) = p;
-    } else if (h == "myorien") {
-      double deg = 0.0;
-      if (Status st = read_numbers(c.first().next(), &deg, 1, c.offset())) return st;
-      v.myorien = deg * kDegToRad;
-    }
+    if (Status st = decode_see_item(c, v)) out.note_dropped(st);
   }
   return {};
 }
@@ -301,7 +312,7 @@ Status decode_perception(std::string_view text, Perception& out, SexpDocument& d
       saw_see = true;
       s = decode_see(pred, out);
     } else if (h == "hear") {
-      s = decode_hear(pred, out);
+      if (Status hs = decode_hear(pred, out)) out.note_dropped(hs);
     }
     if (s) return s;
   }
@@ -351,6 +362,8 @@ void Perception::clear() {
   joint_angle.fill(0.0);
   joint_present.fill(false);
   for (auto& f : frp) f.reset();
+  dropped = 0;
+  first_dropped = {};
   if (see) see->clear();  // keeps capacity; reset by the decoder if the frame has no See
 }
 

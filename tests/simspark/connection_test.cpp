@@ -190,6 +190,62 @@ TEST(Connection, InitWithoutUniformIsRejected) {
   srv.join();
 }
 
+// A frame that cannot be decoded (here a joint angle the server printed as nan) is skipped: the
+// server gets a bare (syn) for it, the caller the next frame. More than max_bad_frames in a row is
+// an error that says so.
+TEST(Connection, UndecodableFramesAreSkippedUpToALimit) {
+  const auto recs = fx::named_trace("stand_idle");
+  std::string bad = *recs[5].recv;
+  const std::size_t hj = bad.find("(ax ", bad.find("(n hj1)"));
+  ASSERT_NE(hj, std::string::npos);
+  bad.replace(hj, bad.find(')', hj) - hj, "(ax nan");
+  fx::TestServer srv;
+  srv.start([&](fx::TestServer& s) {
+    auto peer = s.accept();
+    if (!peer) return s.fail("no client");
+    s.expect_eq(peer->read(), "(scene rsg/agent/nao/nao.rsg)", "scene");
+    peer->write(*recs[1].recv);
+    s.expect_eq(peer->read(), "(init (unum 1)(teamname ref))(syn)", "init");
+    peer->write(*recs[2].recv);
+    s.expect_eq(peer->read(), "(syn)", "reply to frame 1");
+    peer->write(*recs[3].recv);
+    s.expect_eq(peer->read(), "(syn)", "reply to the placement frame");
+    for (int k = 0; k < 2; ++k) {  // two bad frames, each answered with a bare (syn)
+      peer->write(bad);
+      s.expect_eq(peer->read(), "(syn)", "reply to a skipped frame");
+    }
+    peer->write(*recs[6].recv);
+    s.expect_eq(peer->read(), "(he1 0.5)(syn)", "the caller's reply to the good frame");
+    for (int k = 0; k < 4; ++k) {
+      peer->write(bad);
+      if (k < 3) s.expect_eq(peer->read(), "(syn)", "reply to a skipped frame");
+    }
+    peer->read(milliseconds(500));
+    peer->close();
+  });
+  ConnectionOptions o;
+  o.port = srv.port();
+  o.unum = 1;
+  o.team_name = "ref";
+  o.max_bad_frames = 3;
+  Connection c(o);
+  ASSERT_FALSE(c.connect()) << c.last_error();
+  Perception p;
+  ASSERT_FALSE(c.receive(p)) << c.last_error();
+  EXPECT_EQ(format_perception(p), *recs[6].recv);
+  EXPECT_EQ(c.frames_skipped(), 2u);
+  const AgentCommand he1 = JointVelocityCommand{nao::Joint::HeadYaw, 0.5};
+  ASSERT_FALSE(c.send(std::span(&he1, 1))) << c.last_error();
+  const std::error_code ec = c.receive(p);
+  EXPECT_EQ(ec, Errc::bad_number) << ec.message();
+  EXPECT_NE(c.last_error().find("4 sense frame(s) in a row could not be decoded"), std::string::npos)
+      << c.last_error();
+  EXPECT_EQ(c.frames_skipped(), 6u);
+  c.disconnect();
+  srv.join();
+  EXPECT_EQ(srv.failures(), std::vector<std::string>{});
+}
+
 // Serves frames 0..2 of a recorded session in real-time mode (no (syn) expected) and checks the
 // beam sent in reply to the placement frame.
 void serve_realtime_start(fx::TestServer& s, fx::Peer& peer, const std::vector<fx::TraceRecord>& recs,

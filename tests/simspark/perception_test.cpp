@@ -29,6 +29,11 @@ TEST(PerceptionRoundTrip, EveryRecordedFrameIsReproducedByteExact) {
   auto check = [&](const std::string& frame, const std::string& where) {
     const Status s = decode_perception(frame, p, doc);
     ASSERT_FALSE(s) << where << ": " << s.to_string();
+    if (frame.find("nan") != std::string::npos) {  // vision_nan_line.txt: see DropsOnlyTheNanLine
+      EXPECT_EQ(p.dropped, 1) << where;
+      return;
+    }
+    EXPECT_EQ(p.dropped, 0) << where;
     const std::string again = format_perception(p);
     ASSERT_EQ(again, frame) << where;
     ++frames;
@@ -244,15 +249,80 @@ TEST(PerceptionDecode, MalformedInputIsAnErrorWithOffset) {
   EXPECT_EQ(s.code, Errc::missing_field);
   s = decode_perception("(ACC (n torso) (a 1 2))", p, doc);
   EXPECT_EQ(s.code, Errc::missing_field);
-  s = decode_perception("(GS (team middle))", p, doc);
-  EXPECT_EQ(s.code, Errc::bad_value);
   s = decode_perception("(time (now 1e999))", p, doc);
   EXPECT_EQ(s.code, Errc::bad_number);
   s = decode_perception("(time (now 1)", p, doc);
   EXPECT_EQ(s.code, Errc::unterminated_list);
-  s = decode_perception("(See (P (team a) (id 1) (head (pol 1 2 3)) (head (pol 1 2 3)) (head (pol 1 2 3))"
-                        " (head (pol 1 2 3)) (head (pol 1 2 3)) (head (pol 1 2 3))))", p, doc);
-  EXPECT_EQ(s.code, Errc::too_many_items);
+  s = decode_perception("(HJ (n hj1) (ax nan))", p, doc);
+  EXPECT_EQ(s.code, Errc::bad_number);
+  s = decode_perception("(FRP (n lf) (c 0 0 0) (f 0 0 inf))", p, doc);
+  EXPECT_EQ(s.code, Errc::bad_number);
+}
+
+// The frame the real rcssserver3d 0.7.3 sends while a NAO walks, with `(pol nan nan nan)` as one
+// line endpoint: only that line is dropped. The decoder before this rule rejected the frame.
+TEST(PerceptionDecode, VisionNanLineDropsOnlyTheLine) {
+  const std::string frame = fx::messages("vision_nan_line.txt").at(0);
+  SexpDocument doc;
+  Perception p;
+  const Status s = decode_perception(frame, p, doc);
+  ASSERT_FALSE(s) << s.to_string();
+  EXPECT_EQ(p.dropped, 1);
+  EXPECT_EQ(p.first_dropped.code, Errc::bad_number);
+  EXPECT_EQ(frame.substr(p.first_dropped.offset, 3), "nan");
+  EXPECT_EQ(p.joint_count(), 22);
+  ASSERT_TRUE(p.see);
+  ASSERT_TRUE(p.see->mypos);
+  EXPECT_DOUBLE_EQ(p.see->mypos->x(), -1.43);
+  ASSERT_TRUE(p.see->myorien);
+  EXPECT_NEAR(*p.see->myorien, 0.92 * kDeg, 1e-12);
+  // Everything else kept: the frame re-formatted equals the recording without that one line.
+  const std::size_t nan = frame.find("(pol nan nan nan)");
+  ASSERT_NE(nan, std::string::npos);
+  const std::size_t line = frame.rfind("(L ", nan);
+  const std::size_t line_end = frame.find(')', nan + 1) + 1;  // the nan pol's ')' then the L's
+  ASSERT_EQ(frame[line_end], ')');
+  std::string expected = frame.substr(0, line - 1) + frame.substr(line_end + 1);  // with its space
+  EXPECT_EQ(format_perception(p), expected);
+  std::size_t lines_in_frame = 0;
+  for (std::size_t at = frame.find("(L "); at != std::string::npos; at = frame.find("(L ", at + 1))
+    ++lines_in_frame;
+  EXPECT_EQ(p.see->lines.size(), lines_in_frame - 1);
+}
+
+// The same rule for every element a controller can do without: vision objects, ground truth,
+// hear entries and GS fields with unusable values are dropped alone, counted; an empty See is an
+// empty vision.
+TEST(PerceptionDecode, UnusableOptionalElementsAreDroppedAlone) {
+  SexpDocument doc;
+  Perception p;
+  ASSERT_FALSE(decode_perception(
+      "(time (now 2.00))(GS (team middle) (t 1.00) (pm PlayOn))(hear 1.0)(hear a b c d e)"
+      "(See (B (pol inf 1 2)) (F1L (pol 1 2 3)) (mypos nan 0 0) (myorien 3.00) (ballpos 1 2)"
+      " (P (team a) (id x) (head (pol 1 2 3))) (P (team b) (id 2) (head (pol 1 -nan 3)))"
+      " (P (team a) (id 1) (head (pol 1 2 3)) (head (pol 1 2 3)) (head (pol 1 2 3))"
+      " (head (pol 1 2 3)) (head (pol 1 2 3)) (head (pol 1 2 3))) (L (pol 1 2 3)))"
+      "(HJ (n hj1) (ax 10.00))",
+      p, doc));
+  EXPECT_EQ(p.dropped, 10);
+  EXPECT_EQ(p.first_dropped.code, Errc::bad_value);  // the GS team, first in the frame
+  EXPECT_FALSE(p.game.team);
+  EXPECT_EQ(p.game.play_mode, "PlayOn");
+  EXPECT_TRUE(p.heard.empty());
+  ASSERT_TRUE(p.see);
+  EXPECT_EQ(p.see->objects.size(), 1u);  // F1L
+  EXPECT_TRUE(p.see->find(Landmark::F1L));
+  EXPECT_FALSE(p.see->mypos);
+  EXPECT_FALSE(p.see->ballpos);
+  ASSERT_TRUE(p.see->myorien);
+  EXPECT_TRUE(p.see->lines.empty());
+  EXPECT_EQ(p.joint_count(), 1);
+
+  ASSERT_FALSE(decode_perception("(time (now 2.00))(See)", p, doc));
+  EXPECT_EQ(p.dropped, 0);  // reset per frame
+  ASSERT_TRUE(p.see);
+  EXPECT_TRUE(p.see->objects.empty());
+  EXPECT_FALSE(p.see->mypos);
 }
 
 TEST(PerceptionFormat, NumbersAreTwoDecimalsWithNegativeZero) {

@@ -14,6 +14,11 @@
 ///                   backoff. After connect() the next call is receive().
 ///       receive()   next sense frame decoded into a Perception, or Errc::timeout after the
 ///                   read deadline, Errc::connection_closed, a decode error, or an Asio error.
+///                   A frame that cannot be decoded is skipped with a warning (in sync mode
+///                   answered with a bare `(syn)`, so joints keep their velocities for that cycle)
+///                   and the next one is read; more than `max_bad_frames` in a row is an error.
+///                   Elements dropped inside decodable frames (Perception::dropped) are counted
+///                   and logged at debug level.
 ///       send()      effector commands of one reply; in sync mode `(syn)` is appended.
 ///       disconnect() closes the socket (the server removes the robot).
 ///   - `TrainerConnection` (monitor port 3200): sends trainer commands, reads monitor frames
@@ -60,6 +65,8 @@ struct ConnectionOptions {
   /// first frame) before replying to the newest.
   std::chrono::milliseconds poke_grace{50};
   int placement_frames = 10;              ///< frames to wait for the GS uniform after init
+  /// receive(): undecodable frames skipped in a row before it fails (0 = fail on the first).
+  int max_bad_frames = 10;
   std::size_t max_frame_size = kDefaultMaxFrameSize;
   ReconnectPolicy reconnect;
 };
@@ -96,6 +103,10 @@ class Connection {
   std::string_view last_frame() const noexcept { return last_frame_; }
   /// Frames received since connect().
   std::uint64_t frames_received() const noexcept { return frames_; }
+  /// Frames receive() skipped because they could not be decoded, since construction.
+  std::uint64_t frames_skipped() const noexcept { return skipped_; }
+  /// Elements dropped inside decoded frames (Perception::dropped summed), since construction.
+  std::uint64_t elements_dropped() const noexcept { return dropped_; }
   /// Human-readable description of the last error (with context such as "waiting for first frame").
   const std::string& last_error() const noexcept { return last_error_; }
   const ConnectionOptions& options() const noexcept { return opt_; }
@@ -112,6 +123,8 @@ class Connection {
   std::string last_frame_;
   Perception last_perception_;
   std::uint64_t frames_ = 0;
+  std::uint64_t skipped_ = 0;
+  std::uint64_t dropped_ = 0;
   std::string last_error_;
 };
 

@@ -146,6 +146,13 @@ struct Perception {
   std::array<bool, nao::kJointCount> joint_present{};  ///< which HJ were in the frame
   std::array<std::optional<ForceResistance>, kFootSensorCount> frp;  ///< by FootSensor
   std::optional<Vision> see;
+  /// Elements dropped because they held a non-finite or unusable value: See objects, lines and
+  /// ground-truth entries, hear entries, GS fields. The rest of the frame is kept.
+  int dropped = 0;
+  Status first_dropped;  ///< the first dropped element's error (code and byte offset)
+  void note_dropped(Status s) noexcept {
+    if (dropped++ == 0) first_dropped = s;
+  }
 
   bool has_joint(nao::Joint j) const noexcept { return joint_present[static_cast<std::size_t>(j)]; }
   double angle(nao::Joint j) const noexcept { return joint_angle[static_cast<std::size_t>(j)]; }
@@ -163,8 +170,10 @@ struct Perception {
 
 /// Decodes a server sense frame into `out`, reusing `out`'s storage and `doc`.
 /// Errors: sexp syntax errors, Errc::bad_number / bad_value / missing_field / bad_structure
-/// with the offset of the offending element. Unknown predicates and unknown sub-elements are
-/// skipped. On error `out` holds what was decoded before the error.
+/// with the offset of the offending element in the time, GYR, ACC, HJ and FRP perceptors, which
+/// a controller cannot do without. An unusable See element, hear entry or GS field is dropped
+/// alone and counted in `out.dropped` (see Perception::dropped). Unknown predicates and unknown
+/// sub-elements are skipped. On error `out` holds what was decoded before the error.
 Status decode_perception(std::string_view text, Perception& out, SexpDocument& doc);
 /// Convenience form (allocates a document).
 Expected<Perception> parse_perception(std::string_view text);
