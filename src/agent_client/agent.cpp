@@ -7,6 +7,7 @@
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/common/log.hpp"
 #include "gaitswarm/common/rng.hpp"
+#include "gaitswarm/fitness/backend.hpp"
 
 namespace gaitswarm::agent_client {
 
@@ -341,6 +342,17 @@ void Agent::evaluate(std::uint64_t iteration) {
       });
     } catch (const std::exception& ex) {
       const std::string what = ex.what();
+      if (const auto* ee = dynamic_cast<const fitness::EvaluationError*>(&ex);
+          ee != nullptr && ee->kind() == fitness::EpisodeErrorKind::ServerProfile) {
+        // The simulator cannot train (no ground truth or no sync mode): every evaluation would
+        // fail alike, so the agent stops with the reason instead of retrying.
+        asio::post(io_, [this, alive, what] {
+          if (!*alive) return;
+          logger("agent")->error("{}; stopping (exit code {})", what, kExitServerProfile);
+          finish(kExitServerProfile);
+        });
+        return;
+      }
       asio::post(io_, [this, alive, iteration, epoch, what] {
         if (!*alive) return;
         if (epoch != epoch_) {  // the particle was replaced meanwhile: this evaluation is moot

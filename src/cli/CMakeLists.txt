@@ -1,5 +1,5 @@
 add_executable(gaitswarm
-  main.cpp own_simulator.cpp
+  main.cpp own_simulator.cpp server_ready.cpp
   probe_cmd.cpp sim_cmd.cpp walk_cmd.cpp eval_cmd.cpp train_cmd.cpp validate.cpp
   master_cmd.cpp swap_cmd.cpp agent_cmd.cpp compare_cmd.cpp compare_config.cpp compare_workers.cpp report_cmd.cpp history_cmd.cpp)
 target_include_directories(gaitswarm PRIVATE ${PROJECT_SOURCE_DIR}/src)

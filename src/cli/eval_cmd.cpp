@@ -52,7 +52,7 @@ struct EvalOptions {
   std::uint64_t seed = 1;
   double time_limit = 60.0;
   double distance = 15.0;
-  std::string physics = "fast";
+  std::string physics = "exact";
 };
 
 class Progress {
@@ -214,7 +214,10 @@ int run_eval(const EvalOptions& o) {
   if (!o.json_file.empty()) {
     std::ofstream js(o.json_file);
     if (!js) throw ConfigError(o.json_file + ": cannot write");
-    js << fitness::protocol_json(pp, summary).dump(2) << "\n";
+    auto j = fitness::protocol_json(pp, summary);
+    // Every figure names its physics: the own simulator's mode, or the server it ran against.
+    j["physics"] = o.host.empty() ? o.physics : "external " + o.host + ":" + std::to_string(o.port);
+    js << j.dump(2) << "\n";
   }
   return 0;
 }
@@ -239,7 +242,8 @@ void add_eval(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0.0, 5.0))->capture_default_str();
   sub->add_option("--table", o->table_file, "optimised parameters' table (default configs/walk/parameters.json)");
   sub->add_option("--fitness-config", o->fitness_file, "episode/fitness config (default configs/fitness/f1.json)");
-  sub->add_option("--physics", o->physics, "physics of the own simulator (without --host): fast or exact")
+  sub->add_option("--physics", o->physics, "physics of the own simulator (without --host): exact (as rcssserver3d) or fast (screening only, "
+                  "flatters gaits: docs/simulator.md)")
       ->check(CLI::IsMember({"exact", "fast"}))
       ->capture_default_str();
   sub->add_option("--protocol", o->protocol, "straight or turn")->check(CLI::IsMember({"straight", "turn"}))->capture_default_str();

@@ -94,6 +94,7 @@ int run_probe(const ProbeOptions& o) {
   std::optional<double> t_last;
   double max_tilt = 0.0;
   std::size_t see_frames = 0;
+  std::size_t truth_frames = 0;  // See with mypos and myorien (training profile)
   std::size_t monitor_frames = 0;
   int frames = 0;
   int exit_code = 0;
@@ -116,6 +117,7 @@ int run_probe(const ProbeOptions& o) {
       t_last = p.time;
     }
     if (p.see) ++see_frames;
+    if (p.see && p.see->mypos && p.see->myorien) ++truth_frames;
     if (p.acc) max_tilt = std::max(max_tilt, ss::tilt_from_acc(*p.acc));
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -132,6 +134,10 @@ int run_probe(const ProbeOptions& o) {
   std::cout << buf;
   if (trainer) std::cout << ", " << monitor_frames << " monitor frames";
   std::cout << "\n";
+  std::cout << "ground truth (mypos, myorien) in " << truth_frames << " of " << see_frames << " See frames"
+            << (see_frames > 0 && truth_frames == 0 ? ": not the training profile (docs/rcssserver3d.md)" : "")
+            << "; " << conn.elements_dropped() << " unusable elements dropped, " << conn.frames_skipped()
+            << " undecodable frames skipped\n";
   return exit_code;
 }
 

@@ -23,8 +23,10 @@
 
 #include "cli/commands.hpp"
 #include "cli/daemon_common.hpp"
+#include "cli/server_ready.hpp"
 #include "cli/validate.hpp"
 #include "agent_client/nao_backend.hpp"
+#include "gaitswarm/agent_client/agent.hpp"
 #include "gaitswarm/agent_client/fitness_backend.hpp"
 #include "gaitswarm/agent_client/run_files.hpp"
 #include "gaitswarm/agent_client/train_config.hpp"
@@ -255,6 +257,11 @@ int run_train(const TrainArgs& a) {
                  "--physics", config.simulator.physics, "--seed", std::to_string(agent_client::derive_seed(config.run.seed, 7, i) % 1000000)};
       sup.spawn(sp, false);
     }
+    // External servers: each must take a NAO and be in the training profile before any daemon
+    // starts (a stock rcssserver3d would fail every evaluation, hours later in the logs).
+    for (std::size_t i = 0; i < sims.size() && !config.simulator.rcssserver3d.empty(); ++i)
+      wait_training_server(sims[i].name + " (" + sims[i].exe + ", log " + (dir / "logs" / (sims[i].name + ".log")).string() + ")",
+                           sims[i].pid, sim_ports[i].first, std::chrono::seconds(60));
     for (std::size_t i = 0; i < sims.size() && config.simulator.rcssserver3d.empty(); ++i) {
       auto& sp = sims[i];
       sim_ports[i] = sup.wait_sim_ports(dir / (sp.name + ".ports.json"), sp, 30);
@@ -308,8 +315,8 @@ int run_train(const TrainArgs& a) {
   log->info("run directory {}: master {}, {} groups x {} agents", dir.string(), master.listen, groups, k);
 
   const bool live = ::isatty(2) != 0;
-  bool stopping = false, master_ok = false, sims_stopping = false;
-  std::optional<Clock::time_point> stop_at;
+  bool stopping = false, master_ok = false, sims_stopping = false, profile_failure = false;
+  std::optional<Clock::time_point> stop_at, sims_stop_at;
   auto last_print = Clock::now() - std::chrono::seconds(10);
   // Rate over everything this process has seen (progress.json moves at exchanges only, so a
   // short window swings between 0 and bursts): first reading, then the latest.
@@ -336,6 +343,14 @@ int run_train(const TrainArgs& a) {
           stopping = true;
           stop_at = Clock::now();
         }
+      } else if (!stopping && p->args.front() == "agent" && WIFEXITED(status) &&
+                 WEXITSTATUS(status) == agent_client::Agent::kExitServerProfile) {
+        log->error("{}: its simulator is not in the training profile (see {}); stopping", p->name,
+                   (dir / "logs" / (p->name + ".log")).string());
+        stopping = true;
+        profile_failure = true;
+        stop_at = Clock::now();
+        if (!master.done) ::kill(master.pid, SIGINT);
       } else if (!stopping && !sims_stopping && !clean && p->restarts < a.max_restarts) {
         ++p->restarts;
         log->warn("{} died ({}); restarting ({} of {})", p->name,
@@ -350,10 +365,15 @@ int run_train(const TrainArgs& a) {
     // The simulators serve the daemons: stop them once every daemon has finished.
     const bool daemons_done = std::all_of(sup.all_.begin(), sup.all_.end(), [](const Proc* p) { return p->done || !p->daemon; });
     if (daemons_done && !sims_stopping) {
+      // rcssserver3d stops on SIGINT (not in multi-threaded mode: SIGKILL after a grace below).
       sims_stopping = true;
+      sims_stop_at = Clock::now();
       for (auto& sp : sims)
-        if (sp.pid > 0 && !sp.done) ::kill(sp.pid, SIGTERM);
+        if (sp.pid > 0 && !sp.done) ::kill(sp.pid, sp.exe.empty() ? SIGTERM : SIGINT);
     }
+    if (sims_stop_at && Clock::now() - *sims_stop_at > std::chrono::seconds(5))
+      for (auto& sp : sims)
+        if (sp.pid > 0 && !sp.done) ::kill(sp.pid, SIGKILL);
     if (stopping && stop_at && Clock::now() - *stop_at > std::chrono::seconds(10)) kill_all(SIGTERM);
     if (stopping && stop_at && Clock::now() - *stop_at > std::chrono::seconds(15)) kill_all(SIGKILL);
     if (master.done && !master_ok && master.restarts >= a.max_restarts && !stopping) {
@@ -403,7 +423,7 @@ int run_train(const TrainArgs& a) {
   } catch (const std::exception&) {
     log->warn("no best.json written (no exchange completed); {} history rows in {}", rows, dir.string());
   }
-  return master_ok ? 0 : 1;
+  return master_ok && !profile_failure ? 0 : 1;
 }
 
 /// Layered learning (Tao et al. 2021): a config {"layered": [{"name": N, "config": FILE,

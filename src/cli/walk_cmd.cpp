@@ -23,6 +23,7 @@
 #include "cli/commands.hpp"
 #include "cli/own_simulator.hpp"
 #include "gaitswarm/simspark/connection.hpp"
+#include "gaitswarm/simspark/server_check.hpp"
 #include "gaitswarm/walk_engine/navigation.hpp"
 #include "gaitswarm/walk_engine/parameter_files.hpp"
 #include "gaitswarm/walk_engine/perception_adapter.hpp"
@@ -42,7 +43,7 @@ struct WalkOptions {
   int port = 3100, monitor_port = 3200, type = -1;
   double start_x = -8.0, start_y = 0.0, start_yaw_deg = 0.0;
   std::string json;
-  std::string physics = "fast";
+  std::string physics = "exact";
   std::string telemetry;
 };
 
@@ -118,6 +119,14 @@ int run_walk(const WalkOptions& o) {
   simspark::Connection conn(co);
   if (auto ec = conn.connect()) {
     std::cerr << "gaitswarm walk: connect: " << conn.last_error() << " (" << ec.message() << ")\n";
+    return 1;
+  }
+  // A server without ground truth would let the robot walk for the whole time limit and report
+  // 0 m; one without sync mode drops cycles under load. Both stop here with the fix.
+  simspark::ServerCheckResult check;
+  if (auto ec = simspark::check_training_server(conn, check)) {
+    std::cerr << "gaitswarm walk: " << (check.problem.empty() ? conn.last_error() + " (" + ec.message() + ")" : check.problem)
+              << "\n";
     return 1;
   }
   // PlayOn so the robot may cross the halfway line (BeforeKickOff sends it back). Sent when the
@@ -206,7 +215,8 @@ int run_walk(const WalkOptions& o) {
             << (res.fell ? "yes" : "no") << (res.absolute ? "" : " (no mypos from the server: distance unknown)") << "\n";
   if (!o.json.empty()) {
     const nlohmann::json j = {{"distance_m", res.distance}, {"time_s", res.time}, {"speed_mps", speed}, {"fell", res.fell},
-                              {"settle_s", settle}};
+                              {"settle_s", settle},
+                              {"physics", o.host.empty() ? o.physics : "external " + o.host + ":" + std::to_string(o.port)}};
     std::ofstream(o.json) << j.dump(2) << "\n";
   }
   return res.fell ? 4 : 0;
@@ -234,7 +244,8 @@ void add_walk(CLI::App& app, int& exit_code) {
   sub->add_option("--start-y", o->start_y, "beam y, m")->capture_default_str();
   sub->add_option("--start-yaw", o->start_yaw_deg, "beam heading, deg (0 = toward the opponent goal)")->capture_default_str();
   sub->add_option("--json", o->json, "write {distance_m, time_s, speed_mps, fell, settle_s (standing before the walk)} here");
-  sub->add_option("--physics", o->physics, "physics of the own simulator (without --host): fast or exact")
+  sub->add_option("--physics", o->physics, "physics of the own simulator (without --host): exact (as rcssserver3d) or fast (screening only, "
+                  "flatters gaits: docs/simulator.md)")
       ->check(CLI::IsMember({"exact", "fast"}))
       ->capture_default_str();
   sub->add_option("--telemetry", o->telemetry,

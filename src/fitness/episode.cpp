@@ -12,6 +12,7 @@
 #include "gaitswarm/fitness/steering.hpp"
 #include "gaitswarm/fitness/support_polygon.hpp"
 #include "gaitswarm/nao/kinematics.hpp"
+#include "gaitswarm/simspark/server_check.hpp"
 #include "gaitswarm/walk_engine/navigation.hpp"
 #include "gaitswarm/walk_engine/perception_adapter.hpp"
 #include "gaitswarm/walk_engine/walk_engine.hpp"
@@ -155,6 +156,14 @@ std::optional<EpisodeError> EpisodeRunner::connect() {
   if (connected_) return std::nullopt;
   if (const std::error_code ec = agent_.connect())
     return EpisodeError{EpisodeErrorKind::Connection, "agent port: " + ec.message() + " (" + agent_.last_error() + ")"};
+  if (opt_.check_server) {
+    simspark::ServerCheckResult check;
+    if (const std::error_code ec = simspark::check_training_server(agent_, check)) {
+      agent_.disconnect();
+      if (ec == simspark::Errc::not_training_profile) return EpisodeError{EpisodeErrorKind::ServerProfile, check.problem};
+      return EpisodeError{EpisodeErrorKind::Connection, "agent port: " + ec.message() + " (" + agent_.last_error() + ")"};
+    }
+  }
   if (const std::error_code ec = trainer_.connect()) {
     agent_.disconnect();
     return EpisodeError{EpisodeErrorKind::Connection,

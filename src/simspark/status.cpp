@@ -23,6 +23,7 @@ class Category final : public std::error_category {
       case Errc::connection_closed: return "connection closed by peer";
       case Errc::not_connected: return "not connected";
       case Errc::init_rejected: return "server did not assign a uniform and team";
+      case Errc::not_training_profile: return "server not in the training profile";
     }
     return "unknown simspark error";
   }

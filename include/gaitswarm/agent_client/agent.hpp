@@ -52,8 +52,11 @@ class Agent {
   Agent(const Agent&) = delete;
   Agent& operator=(const Agent&) = delete;
 
+  /// Exit code when the simulator is not in the training profile (no ground truth, no sync
+  /// mode): `gaitswarm train` does not restart such an agent, it stops the run with the reason.
+  static constexpr int kExitServerProfile = 3;
   /// Starts connecting. `on_finished(exit_code)` fires once: 0 after `stop`, 1 when the swap
-  /// stayed unreachable for the retry window.
+  /// stayed unreachable for the retry window, kExitServerProfile (see there).
   void start(std::function<void(int)> on_finished);
   /// Closes the session and finishes with exit code 0.
   void stop();

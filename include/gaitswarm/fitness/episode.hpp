@@ -69,7 +69,9 @@ struct EpisodeResult {
 };
 
 /// Why an episode could not produce a result.
-enum class EpisodeErrorKind { ResetFailed, Connection, Timeout, Protocol };
+/// ServerProfile: the server lacks ground truth or sync mode (simspark/server_check.hpp); every
+/// further episode on it would fail the same way, so callers stop instead of retrying.
+enum class EpisodeErrorKind { ResetFailed, Connection, Timeout, Protocol, ServerProfile };
 
 struct EpisodeError {
   EpisodeErrorKind kind = EpisodeErrorKind::Connection;
@@ -99,6 +101,8 @@ struct RunnerOptions {
   simspark::TrainerOptions trainer;      ///< monitor port
   FitnessConfig fitness;
   std::optional<GaitSwitch> gait_switch;  ///< if set, episodes switch between the two sets
+  /// connect() checks the server's first frames for ground truth and sync mode.
+  bool check_server = true;
 };
 
 /// The options every client uses: `fitness`, one NAO of `robot_type` as team "gaitswarm" in sync

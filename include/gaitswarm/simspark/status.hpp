@@ -34,6 +34,7 @@ enum class Errc {
   connection_closed = 21,  ///< the peer closed the connection
   not_connected = 22,      ///< operation needs an open connection
   init_rejected = 23,      ///< the server did not assign a uniform/team after init
+  not_training_profile = 24,  ///< the server lacks ground truth or sync mode (server_check.hpp)
 };
 
 /// The "simspark" error category.
