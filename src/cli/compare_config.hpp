@@ -13,7 +13,7 @@
 //     "objective": {...},          // the objective block of configs/straight.json
 //     "workers": 2,                // parallel evaluators (one simulator each)
 //     "failed_fitness": -10,       // fitness of an evaluation that produced none (reset failed)
-//     "simulator": {"physics": "fast"},
+//     "simulator": {"physics": "exact"},
 //     "clpso": {...}, "pso": {...}, "cmaes": {...}, "ga": {...}, "cfo": {...},  // overrides
 //     "protocol": {"trials": 20, "distance": 15, "angles_deg": [30, 45, 60, 90],
 //                  "time_limit": 60, "seed": 1, "fitness": "configs/fitness/f1.json",
@@ -50,7 +50,7 @@ struct CompareConfig {
   /// Fitness given to an evaluation without a result (the robot could not be reset into the
   /// walk's stance twice, or the simulator was lost three times); gait only.
   double failed_fitness = -10.0;
-  std::string physics = "fast";
+  std::string physics = "exact";
   CompareProtocol protocol;
   nlohmann::json objective;           ///< verbatim, validated through read_run_config
 

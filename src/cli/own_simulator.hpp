@@ -15,7 +15,7 @@ class OwnSimulator {
   /// Starts `<this executable> sim --agent-port 0 --server-port 0 --training --physics <physics>`
   /// and waits until it has written its port file. Throws std::runtime_error if it exits or does
   /// not bind within `timeout`.
-  explicit OwnSimulator(const std::string& physics = "fast", std::chrono::seconds timeout = std::chrono::seconds(20));
+  explicit OwnSimulator(const std::string& physics = "exact", std::chrono::seconds timeout = std::chrono::seconds(20));
   ~OwnSimulator();
   OwnSimulator(const OwnSimulator&) = delete;
   OwnSimulator& operator=(const OwnSimulator&) = delete;

@@ -13,7 +13,7 @@ namespace {
 struct SimOptions {
   sim::ServerParams server;
   sim::SimulationParams sim;
-  std::string physics = "fast";
+  std::string physics = "exact";
   bool shared_field = false;
 };
 
@@ -34,8 +34,9 @@ void add_sim(CLI::App& app, int& exit_code) {
   sub->add_option("--port-file", opts->server.port_file,
                   "write {\"agent_port\":..,\"monitor_port\":..} to this file once bound");
   sub->add_option("--physics", opts->physics,
-                  "exact = dWorldStep as rcssserver3d (bit-for-bit traces); fast = joint-space stepper, ~6x "
-                  "cheaper, joints/falls as exact, contact forces looser (docs/simulator.md)")
+                  "exact = dWorldStep as rcssserver3d (bit-for-bit traces; walks as on the real server); fast = "
+                  "joint-space stepper, ~5x cheaper, within tolerance on the recorded traces but flatters walks "
+                  "(trained gaits +15-21 % faster, falls hidden): screening only (docs/simulator.md)")
       ->check(CLI::IsMember({"exact", "fast"}))
       ->capture_default_str();
   sub->add_flag("--no-exact-falls{false}", opts->sim.fast_exact_falls,

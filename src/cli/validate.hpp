@@ -21,7 +21,7 @@ struct ValidateOptions {
   int candidates = 12;   ///< distinct parameter vectors, best training fitness first
   int trials = 50;       ///< per candidate (per angle for the turn protocol)
   fitness::Protocol protocol = fitness::Protocol::Straight;
-  std::string physics = "fast";
+  std::string physics = "exact";
   int workers = 2;       ///< parallel simulators
   std::uint64_t seed = 1;
   /// The straight set to switch to while walking straight (stage 2 of layered learning with

@@ -18,7 +18,7 @@
 /// replied, so agents sharing one would wait for each other between evaluations):
 ///
 ///   "simulator": {
-///     "physics": "fast",      // gaitswarm sim --physics: fast | exact
+///     "physics": "exact",     // gaitswarm sim --physics: exact | fast (screening only)
 ///     "rcssserver3d": ""      // path of an rcssserver3d binary to start instead of gaitswarm sim
 ///   }
 ///
@@ -46,7 +46,7 @@ struct DistributedOptions {
 };
 
 struct SimulatorOptions {
-  std::string physics = "fast";  ///< of the embedded simulator: "fast" or "exact"
+  std::string physics = "exact";  ///< of the embedded simulator: "exact" (transfers) or "fast"
   std::string rcssserver3d;      ///< non-empty: start this binary (--agent-port, --server-port) instead
 };
 
