@@ -159,6 +159,20 @@ class FramedClient {
     }
   }
   bool closed_by_peer() const { return closed_; }
+  /// Reads what has arrived without waiting and drops it; the number of whole frames dropped.
+  int drain() {
+    int frames = 0;
+    char buf[65536];
+    while (true) {
+      while (decoder_.next_frame()) ++frames;
+      const ssize_t n = fd_ >= 0 ? ::recv(fd_, buf, sizeof buf, MSG_DONTWAIT) : -1;
+      if (n <= 0) {
+        closed_ = closed_ || n == 0;
+        return frames;
+      }
+      decoder_.feed(std::string_view(buf, static_cast<std::size_t>(n)));
+    }
+  }
 
  private:
   int fd_ = -1;

@@ -1,57 +1,18 @@
 #pragma once
 // Test support shared by the integration tests that start child processes and render pages in
-// headless Chromium (report page, master status page).
-#include <signal.h>
-#include <sys/wait.h>
+// headless Chromium (report page, master status page). Running the child processes:
+// process.hpp.
 #include <unistd.h>
 
-#include <chrono>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "process.hpp"
+
 namespace gaitswarm::test {
-
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// Runs argv with stdout/stderr to files, in its own process group; returns the exit status,
-/// or -1 after killing the group when `timeout` passes first.
-inline int run(const std::vector<std::string>& argv, const std::filesystem::path& out,
-               const std::filesystem::path& err, std::chrono::seconds timeout) {
-  using Clock = std::chrono::steady_clock;
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    ::unsetenv("GAITSWARM_TOKEN");
-    if (!std::freopen(out.c_str(), "w", stdout) || !std::freopen(err.c_str(), "w", stderr)) ::_exit(126);
-    std::vector<char*> a;
-    for (const auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
-    a.push_back(nullptr);
-    ::execvp(a[0], a.data());
-    ::_exit(127);
-  }
-  const auto deadline = Clock::now() + timeout;
-  int status = 0;
-  while (Clock::now() < deadline) {
-    if (::waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // no event to wait on for a child's exit
-  }
-  ::kill(-pid, SIGINT);
-  std::this_thread::sleep_for(std::chrono::seconds(2));
-  ::kill(-pid, SIGKILL);
-  ::waitpid(pid, &status, 0);
-  return -1;
-}
 
 /// Chromium for rendering: $GAITSWARM_CHROMIUM, else chromium / chromium-browser in PATH; empty
 /// when there is none.

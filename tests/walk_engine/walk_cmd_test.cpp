@@ -1,4 +1,5 @@
-// Integration: `gaitswarm walk` against a `gaitswarm sim --training` process over TCP.
+// Integration: `gaitswarm walk` against a `gaitswarm sim --training` process over TCP (and one
+// without --training, which it must refuse).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "sim/sim_process.hpp"
+#include "support/process.hpp"
 
 extern char** environ;
 
@@ -108,5 +110,30 @@ TEST(WalkCommand, SameWalkWhateverCycleTheRobotJoinsAt) {
   }
   EXPECT_TRUE(telemetry[1] == telemetry[0]) << "a start 2 cycles later changed the walk";
   EXPECT_TRUE(telemetry[2] == telemetry[0]) << "a start 7 cycles later changed the walk";
+  fs::remove_all(dir);
+}
+
+// A server without ground truth in See (a stock rcssserver3d; here `gaitswarm sim` without
+// --training) would let the robot walk its whole time limit and report 0 m: walk stops at once
+// with an error that names the problem and the fix (simspark/server_check.hpp).
+TEST(WalkCommand, RefusesAServerWithoutGroundTruthAndNamesTheFix) {
+  const fs::path dir = fs::temp_directory_path() / ("walk_cmd_truth_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  gaitswarm::sim::test::SimProcess sim({});
+  ASSERT_TRUE(sim.ok()) << "sim did not write its ports";
+  const auto t0 = std::chrono::steady_clock::now();
+  const int rc = gaitswarm::test::run(
+      {GAITSWARM_BINARY, "walk", "--host", "127.0.0.1", "--port", std::to_string(sim.agent_port()),
+       "--monitor-port", std::to_string(sim.monitor_port()), "--distance", "3", "--json",
+       (dir / "walk.json").string()},
+      dir / "walk.out", dir / "walk.err", std::chrono::seconds(60));
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string err = gaitswarm::test::slurp(dir / "walk.err");
+  EXPECT_EQ(rc, 1) << err;
+  EXPECT_NE(err.find("ground truth"), std::string::npos) << err;
+  EXPECT_NE(err.find("scripts/rcssserver3d/launch"), std::string::npos) << err;
+  EXPECT_NE(err.find("127.0.0.1:" + std::to_string(sim.agent_port())), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "walk.json")) << "no result for a walk that never started";
+  EXPECT_LT(wall, 10.0) << "refused on the first frames, not after the time limit";
   fs::remove_all(dir);
 }
