@@ -12,7 +12,7 @@ nlohmann::json base() {
 }
 
 TEST(TrainConfig, SimulatorSectionDefaultsAndValues) {
-  EXPECT_EQ(parse_train_config(base(), "t").simulator.physics, "fast");
+  EXPECT_EQ(parse_train_config(base(), "t").simulator.physics, "exact");  // the physics that transfers
   auto j = base();
   j["simulator"] = {{"physics", "exact"}, {"rcssserver3d", "/opt/rcss/bin/rcssserver3d"}};
   const auto c = parse_train_config(j, "t");

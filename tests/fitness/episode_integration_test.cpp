@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include "gaitswarm/walk_engine/parameter_files.hpp"
+#include "gaitswarm/walk_engine/parameters.hpp"
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -23,13 +26,14 @@ namespace {
 
 class SimServer {
  public:
-  SimServer() {
+  explicit SimServer(const std::string& physics = "exact") {
     dir_ = std::filesystem::temp_directory_path() /
            ("gaitswarm-fitness-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter_++));
     std::filesystem::create_directories(dir_);
     const std::string port_file = (dir_ / "ports.json").string();
     std::vector<std::string> args{GAITSWARM_BINARY, "sim",        "--agent-port", "0", "--server-port",
-                                  "0",              "--port-file", port_file,     "--training"};
+                                  "0",              "--port-file", port_file,     "--training",
+                                  "--physics",      physics};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -119,7 +123,12 @@ TEST(EpisodeIntegration, GaitSwitchUsesTheTurningSetWhileTurning) {
   SimServer sim;
   ASSERT_TRUE(sim.ok()) << "gaitswarm sim did not start";
   RunnerOptions o = sim.options();
-  walk_engine::WalkParameters straight{};
+  // The committed layered sets: the straight set, and a turning set that turns more per step.
+  const std::filesystem::path walk_dir = std::filesystem::path(GAITSWARM_SOURCE_DIR) / "configs/walk";
+  const auto table = walk_engine::load_parameter_table(walk_dir / "parameters.json");
+  const auto defaults = walk_engine::load_walk_parameters(walk_dir / "default.json", table);
+  const walk_engine::WalkParameters straight =
+      walk_engine::load_walk_parameter_file(walk_dir / "layered_straight.json", defaults, table);
   walk_engine::WalkParameters turn = straight;
   turn.turn_per_step = 0.35;
   o.gait_switch = GaitSwitch{straight, 0.15, 0.4};

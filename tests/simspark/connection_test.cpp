@@ -125,6 +125,20 @@ void connect_and_check(fx::TestServer& srv, std::size_t frames) {
   EXPECT_EQ(srv.failures(), std::vector<std::string>{});
 }
 
+// Server side of a sync-mode connect whose first frame comes unasked (as `gaitswarm sim` sends
+// it): scene, frame 0, init (no poke before it), frame 1, (syn), the placement frame 2 and the
+// client's reply to it, `want_reply` (beam or bare syn).
+void serve_unasked_start(fx::TestServer& s, fx::Peer& peer, const std::vector<fx::TraceRecord>& recs,
+                         const std::string& want_reply) {
+  s.expect_eq(peer.read(), "(scene rsg/agent/nao/nao.rsg)", "scene");
+  peer.write(*recs[1].recv);
+  s.expect_eq(peer.read(), "(init (unum 1)(teamname ref))(syn)", "init, no poke before it");
+  peer.write(*recs[2].recv);
+  s.expect_eq(peer.read(), "(syn)", "reply to frame 1");
+  peer.write(*recs[3].recv);
+  s.expect_eq(peer.read(), want_reply, "reply to the placement frame");
+}
+
 // Like `gaitswarm sim`: the first frame comes unasked. The client must not poke before it waits
 // (a poke crossing that frame would be taken as the reply to it), so the first thing after the
 // scene is the init.
@@ -134,13 +148,7 @@ TEST(Connection, FirstFrameThatComesUnaskedIsAnsweredWithoutPokes) {
   srv.start([&](fx::TestServer& s) {
     auto peer = s.accept();
     if (!peer) return s.fail("no client");
-    s.expect_eq(peer->read(), "(scene rsg/agent/nao/nao.rsg)", "scene");
-    peer->write(*recs[1].recv);
-    s.expect_eq(peer->read(), "(init (unum 1)(teamname ref))(syn)", "init, no poke before it");
-    peer->write(*recs[2].recv);
-    s.expect_eq(peer->read(), "(syn)", "reply to frame 1");
-    peer->write(*recs[3].recv);
-    s.expect_eq(peer->read(), "(beam -3 0 0)(syn)", "beam");
+    serve_unasked_start(s, *peer, recs, "(beam -3 0 0)(syn)");
     peer->close();
   });
   connect_and_check(srv, 3);
@@ -203,13 +211,7 @@ TEST(Connection, UndecodableFramesAreSkippedUpToALimit) {
   srv.start([&](fx::TestServer& s) {
     auto peer = s.accept();
     if (!peer) return s.fail("no client");
-    s.expect_eq(peer->read(), "(scene rsg/agent/nao/nao.rsg)", "scene");
-    peer->write(*recs[1].recv);
-    s.expect_eq(peer->read(), "(init (unum 1)(teamname ref))(syn)", "init");
-    peer->write(*recs[2].recv);
-    s.expect_eq(peer->read(), "(syn)", "reply to frame 1");
-    peer->write(*recs[3].recv);
-    s.expect_eq(peer->read(), "(syn)", "reply to the placement frame");
+    serve_unasked_start(s, *peer, recs, "(syn)");
     for (int k = 0; k < 2; ++k) {  // two bad frames, each answered with a bare (syn)
       peer->write(bad);
       s.expect_eq(peer->read(), "(syn)", "reply to a skipped frame");
