@@ -142,6 +142,7 @@ int run_walk(const WalkOptions& o) {
   if (!o.telemetry.empty()) telemetry = std::make_unique<TelemetryWriter>(o.telemetry);
   we::WalkEngine engine(params);
   we::HeadingEstimator heading;
+  we::SyncClock clock;
   we::SensorData sensors;
   simspark::Perception frame;
   WalkResult res;
@@ -161,6 +162,7 @@ int run_walk(const WalkOptions& o) {
       return 1;
     }
     sensors = we::to_sensor_data(frame, k == 0 ? nullptr : &sensors);
+    sensors.time = clock.tick();  // frames, not the server's float clock (walk_engine/clock.hpp)
     const double yaw = heading.update(sensors.time, sensors.gyro.z(), sensors.torso_yaw);
     if (sensors.torso_position) last_pos = sensors.torso_position->head<2>();
     if (k == 0) start_time = sensors.time;

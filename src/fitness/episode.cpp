@@ -44,6 +44,7 @@ struct EpisodeRunner::State {
   simspark::Perception frame;
   walk_engine::SensorData sensors;      // of the current frame (joints kept from the last when absent)
   bool have_sensors = false;
+  walk_engine::SyncClock clock;           // the engine's and the heading's time: frames read
   walk_engine::HeadingEstimator heading;  // gyro yaw, pulled to myorien - neck yaw when seen
   TiltEstimator tilt;
   std::optional<GroundPose> pose;  // last seen head position / torso heading, team frame
@@ -89,6 +90,7 @@ struct EpisodeRunner::State {
     }
     trainer.drain();
     sensors = walk_engine::to_sensor_data(frame, have_sensors ? &sensors : nullptr);
+    sensors.time = clock.tick();  // frames, not the server's float clock (walk_engine/clock.hpp)
     have_sensors = true;
     tilt.update(frame.gyro.value_or(Eigen::Vector3d::Zero()), frame.acc.value_or(Eigen::Vector3d::Zero()), kCycle);
     double z = 0;

@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <string>
 
 #include "gaitswarm/nao/kinematics.hpp"
+#include "gaitswarm/walk_engine/clock.hpp"
 
 namespace we = gaitswarm::walk_engine;
 namespace nao = gaitswarm::nao;
@@ -86,6 +88,25 @@ double printed_time(double t) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f", t);
   return std::stod(buf);
+}
+
+// rcssserver3d's clock is a float: 0.02 added to it per cycle, printed with two decimals. At a
+// few hundred seconds (an idle server runs ahead before an agent connects) the printed steps are
+// 0.01, 0.02 and 0.03 s; the sync clock counts frames and gives the cycle times a fresh
+// `gaitswarm sim` prints, to the bit after elapsed_time.
+TEST(SyncClock, CountsCyclesWhereTheServersFloatClockStutters) {
+  float server = 261.0F;
+  double last = printed_time(server);
+  bool stutters = false;
+  we::SyncClock clock;
+  for (int k = 0; k < 3000; ++k) {
+    const double printed = printed_time(server);
+    if (k > 0 && std::abs((printed - last) - 0.02) > 0.005) stutters = true;
+    last = printed;
+    ASSERT_EQ(we::elapsed_time(0.0, clock.tick()), we::elapsed_time(0.0, printed_time(0.02 * k))) << k;
+    server += 0.02F;
+  }
+  EXPECT_TRUE(stutters) << "the float clock printed no uneven step: the test shows nothing";
 }
 
 TEST(ElapsedTime, DoesNotDependOnTheAbsoluteStart) {

@@ -13,4 +13,21 @@ namespace gaitswarm::walk_engine {
 /// goes through this to be independent of it.
 inline double elapsed_time(double t0, double t) { return std::round((t - t0) * 1e6) / 1e6; }
 
+/// The clock of a sync-mode client: the n-th frame it reads is n server cycles (0.02 s) after the
+/// first, whatever the frame's `(time (now T))` says. In sync mode no cycle runs without the
+/// client's reply, so counting frames is exact, while rcssserver3d's own clock is a float printed
+/// with two decimals: an idle server in the training profile runs ahead to hundreds of seconds
+/// before an agent connects, and at 261 s its printed steps were 0.01, 0.02 or 0.03 s. A walk
+/// engine timed by those steps walked 14 % slower on the real server than in `gaitswarm sim`
+/// (whose clock starts at 0 and prints exact multiples, so there both clocks agree).
+class SyncClock {
+ public:
+  /// Seconds of the frame just read since the first one: 0, 0.02, 0.04, ...
+  double tick() noexcept { return static_cast<double>(frames_++) * kCycleSeconds; }
+  static constexpr double kCycleSeconds = 0.02;
+
+ private:
+  long frames_ = 0;
+};
+
 }  // namespace gaitswarm::walk_engine
