@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The main job: installs dependencies, builds gaitswarm, trains a walking gait for a short while
-# on the embedded simulator (configs/quickstart.json: PCLPSO, 2 groups x 3 agents, one
-# `gaitswarm sim` per agent), then walks the straight protocol with the default and with the
-# optimised parameters and writes a report page.
+# on the embedded simulator in exact physics (configs/quickstart.json: PCLPSO, 2 groups x 3
+# agents, 480 evaluations of one 25 s walk, one `gaitswarm sim --physics exact` per agent), then
+# walks the straight protocol with the default and with the optimised parameters (exact physics,
+# the figures a real rcssserver3d confirms, docs/rcssserver3d.md) and writes a report page.
 #
 # Writes runs/quickstart/: best.json (the optimised gait parameter file), history.csv,
 # eval_default.json, eval_best.json, walk_telemetry.csv, report.html.
@@ -26,7 +27,8 @@ import json, sys
 d = json.load(open(sys.argv[1] + "/eval_default.json"))
 b = json.load(open(sys.argv[1] + "/eval_best.json"))
 for name, r in (("default", d), ("optimised", b)):
-    print(f"quickstart: {name:9s} {r['trials']} trials, {r['falls']} falls, mean {r['mean_time_s']:.2f} s, {r['mean_speed_mps']:.3f} m/s")
+    print(f"quickstart: {name:9s} {r['trials']} trials, {r['falls']} falls, mean {r['mean_time_s']:.2f} s, "
+          f"{r['mean_speed_mps']:.3f} m/s ({r.get('physics', '?')} physics)")
 PY
 # the optimised gait walking 5 m, with the telemetry the report plots (COM, ZMP, swing foot, path)
 "$bin" walk --params "$out/best.json" --distance 5 --telemetry "$out/walk_telemetry.csv" --json "$out/walk.json"
