@@ -15,8 +15,9 @@ void wait_training_server(const std::string& name, pid_t pid, int agent_port, st
   const auto deadline = Clock::now() + timeout;
   simspark::ConnectionOptions o;
   o.port = static_cast<std::uint16_t>(agent_port);
-  o.team_name = "gaitswarm_check";
   o.read_timeout = std::chrono::milliseconds(5000);  // rcssserver3d builds the robot first
+  // Team "gaitswarm" like the training agent: a second team name would take the left side and
+  // put the agents on the right.
   std::string last;
   while (Clock::now() < deadline) {
     int status = 0;
