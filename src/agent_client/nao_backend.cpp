@@ -64,8 +64,8 @@ class NaoEpisodeBackend final : public FitnessBackend {
         base_file_(config.run.objective.base) {
     if (const auto& obj = config.run.objective; obj.switch_from_base)
       switch_ = {{"turn_rate", obj.switch_turn_rate}, {"blend_s", obj.switch_blend_s}};
-    const auto& names = walk_engine::optimised_names();
-    const std::vector<double> start = walk_engine::to_vector(base_);
+    const auto names = walk_engine::table_names(table_);
+    const std::vector<double> start = walk_engine::to_vector(base_, table_);
     const double spread = config.run.objective.init_spread;
     for (std::size_t i = 0; i < names.size(); ++i) {
       const auto spec = std::find_if(table_.begin(), table_.end(), [&](const auto& s) { return s.name == names[i]; });
@@ -80,7 +80,7 @@ class NaoEpisodeBackend final : public FitnessBackend {
 
   const pso::SearchBox& box() const override { return box_; }
   const pso::SearchBox& init_box() const override { return init_; }
-  std::vector<std::string> parameter_names() const override { return walk_engine::optimised_names(); }
+  std::vector<std::string> parameter_names() const override { return walk_engine::table_names(table_); }
 
   Evaluation evaluate(std::span<const double> x, std::uint64_t seed) override {
     // fitness::EvaluationError (reset failed twice, simulator lost) propagates: the agent
@@ -93,7 +93,7 @@ class NaoEpisodeBackend final : public FitnessBackend {
   }
 
   std::optional<pso::Point> start_point() const override {
-    const std::vector<double> v = walk_engine::to_vector(base_);
+    const std::vector<double> v = walk_engine::to_vector(base_, table_);
     return pso::Point(v.begin(), v.end());
   }
 

@@ -53,11 +53,10 @@ struct Candidate {
 };
 
 /// The best `n` distinct parameter vectors of history.csv, best training fitness first.
-std::vector<Candidate> top_candidates(const fs::path& history, int n) {
+std::vector<Candidate> top_candidates(const fs::path& history, int n, const std::vector<std::string>& names) {
   const report::CsvTable csv = report::read_csv(history);
   const auto fit = csv.column("fitness");
   const auto cost = csv.column("cost");
-  const auto& names = we::optimised_names();
   std::vector<std::size_t> cols;
   for (const auto& name : names) {
     const auto c = csv.column(name);
@@ -109,11 +108,19 @@ std::vector<Candidate> top_candidates(const fs::path& history, int n) {
 fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
   auto log = logger("train");
   const auto best = nlohmann::json::parse(agent_client::read_file(stage_dir / "best.json"));
-  std::vector<Candidate> cands = top_candidates(stage_dir / "history.csv", o.candidates);
+  const auto dir = we::find_config_dir();
+  // The table the stage was trained with (its extension rows are optimised parameters too).
+  fs::path table_file = dir / "walk/parameters.json";
+  if (const auto ps = best.find("config"); ps != best.end() && ps->is_object() && ps->contains("objective") &&
+                                           ps->at("objective").contains("parameter_space")) {
+    const fs::path t = ps->at("objective").at("parameter_space").get<std::string>();
+    table_file = t.is_absolute() || fs::exists(t) ? t : dir.parent_path() / t;
+  }
+  const auto table = we::load_parameter_table(table_file);
+  const auto names = we::table_names(table);
+  std::vector<Candidate> cands = top_candidates(stage_dir / "history.csv", o.candidates, names);
   if (cands.empty()) throw std::runtime_error(stage_dir.string() + "/history.csv: no evaluated candidate");
 
-  const auto dir = we::find_config_dir();
-  const auto table = we::load_parameter_table(dir / "walk/parameters.json");
   const auto defaults = we::load_walk_parameters(dir / "walk/default.json", table);
   // Each candidate on the same base as best.json (its objective's base walk file).
   we::WalkParameters base = defaults;
@@ -124,7 +131,7 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
   for (Candidate& c : cands) {
     we::WalkParameters w = base;
     std::vector<double> x;
-    for (const auto& name : we::optimised_names()) x.push_back(c.parameters.at(name).get<double>());
+    for (const auto& name : names) x.push_back(c.parameters.at(name).get<double>());
     c.walk = we::from_vector(w, x, table);
   }
   std::optional<fitness::GaitSwitch> sw;
@@ -140,8 +147,8 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
       c.is_base = true;
       c.fitness = c.cost = std::numeric_limits<double>::quiet_NaN();  // not a row of this stage
       c.walk = g.straight;
-      const std::vector<double> x = we::to_vector(g.straight);
-      for (std::size_t i = 0; i < x.size(); ++i) c.parameters[we::optimised_names()[i]] = x[i];
+      const std::vector<double> x = we::to_vector(g.straight, table);
+      for (std::size_t i = 0; i < x.size(); ++i) c.parameters[names[i]] = x[i];
       cands.push_back(std::move(c));
     }
   }
@@ -217,7 +224,7 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
   out["parameters"] = chosen->parameters;
   if (out.contains("position")) {  // best.json's vector, in the order of the names: the chosen one's
     nlohmann::json pos = nlohmann::json::array();
-    for (const auto& name : we::optimised_names()) pos.push_back(chosen->parameters.at(name));
+    for (const auto& name : names) pos.push_back(chosen->parameters.at(name));
     out["position"] = std::move(pos);
   }
   out["fitness"] = chosen->is_base ? nlohmann::json(nullptr) : nlohmann::json(chosen->fitness);

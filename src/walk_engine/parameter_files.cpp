@@ -1,5 +1,6 @@
 #include "gaitswarm/walk_engine/parameter_files.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "gaitswarm/common/error.hpp"
@@ -44,12 +45,17 @@ WalkParameters load_walk_parameter_file(const std::filesystem::path& file, const
   ConfigReader r = ConfigReader::from_file(file);
   if (r.has("optimised") || r.has("fixed")) return read_walk_parameters(r, table);
   WalkParameters p = base;
-  std::vector<double> x = to_vector(base);
-  const auto& names = optimised_names();
+  std::vector<double> x = to_vector(base, table);
+  const auto names = table_names(table);
   auto overlay = [&](ConfigReader& obj) {
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      for (const auto& s : table)
-        if (s.name == names[i]) obj.read(names[i], x[i], s.lower, s.upper);
+    for (std::size_t i = 0; i < names.size(); ++i) obj.read(names[i], x[i], table[i].lower, table[i].upper);
+    // A result trained with extension rows read through a table without them: the extension
+    // values still apply, within their documented ranges.
+    for (const auto& [key, value] : obj.json().items()) {
+      double lo = 0, hi = 0, v = 0;
+      if (std::find(names.begin(), names.end(), key) != names.end() || !is_extension_parameter(key, &lo, &hi)) continue;
+      obj.read(key, v, lo, hi);
+      set_parameter(p, key, v);
     }
     obj.finish();
   };

@@ -27,6 +27,39 @@ const std::vector<std::pair<std::string, Field>>& optimised_fields() {
   return f;
 }
 
+/// Fixed parameters a table may add after the 13 (gaitswarm's extensions, docs/walk_engine.md
+/// "Optimising more than Table 1"), with the ranges read_walk_parameters() accepts for them.
+struct ExtensionField {
+  const char* name;
+  Field field;
+  double lo, hi;
+};
+const std::vector<ExtensionField>& extension_fields() {
+  static const std::vector<ExtensionField> f{
+      {"double_support_time", &WalkParameters::double_support_time, 0.02, 0.5},
+      {"torso_pitch", &WalkParameters::torso_pitch, -0.5, 0.5},
+      {"position_gain", &WalkParameters::position_gain, 0.05, 1.0},
+      {"velocity_feedforward", &WalkParameters::velocity_feedforward, 0.0, 1.0},
+      {"swing_linear_share", &WalkParameters::swing_linear_share, 0.0, 1.0},
+      {"joint_speed_share", &WalkParameters::joint_speed_share, 0.0, 4.0},
+      {"gyro_pitch_gain", &WalkParameters::gyro_pitch_gain, -1.0, 1.0},
+      {"gyro_roll_gain", &WalkParameters::gyro_roll_gain, -1.0, 1.0},
+  };
+  return f;
+}
+const ExtensionField* find_extension(const std::string& name) {
+  for (const auto& e : extension_fields())
+    if (name == e.name) return &e;
+  return nullptr;
+}
+/// The field of any name a table may hold; throws std::invalid_argument for others.
+Field field_of(const std::string& name) {
+  for (const auto& [n, f] : optimised_fields())
+    if (n == name) return f;
+  if (const auto* e = find_extension(name)) return e->field;
+  throw std::invalid_argument("\"" + name + "\" is not an optimisable walk parameter");
+}
+
 const ParameterSpec& spec_of(const std::vector<ParameterSpec>& table, const std::string& name) {
   for (const auto& s : table)
     if (s.name == name) return s;
@@ -47,9 +80,11 @@ const std::vector<std::string>& optimised_names() {
 std::vector<ParameterSpec> load_parameter_table(const std::filesystem::path& file) {
   ConfigReader r = ConfigReader::from_file(file);
   std::vector<ParameterSpec> table;
+  std::vector<std::string> allowed = optimised_names();
+  for (const auto& e : extension_fields()) allowed.emplace_back(e.name);
   for (ConfigReader& row : r.children("parameters")) {
     ParameterSpec s;
-    row.require("name", s.name, optimised_names());
+    row.require("name", s.name, allowed);
     row.require("unit", s.unit);
     row.require("lower", s.lower, -1e3, 1e3);
     row.require("upper", s.upper, -1e3, 1e3);
@@ -58,18 +93,26 @@ std::vector<ParameterSpec> load_parameter_table(const std::filesystem::path& fil
     row.finish();
     if (s.lower > s.upper) row.fail("lower", "is above upper");
     if (s.default_value < s.lower || s.default_value > s.upper) row.fail("default", "is outside [lower, upper]");
+    if (const auto* e = find_extension(s.name); e && (s.lower < e->lo || s.upper > e->hi))
+      row.fail("lower", "the range of \"" + s.name + "\" must lie within [" + std::to_string(e->lo) + ", " +
+                            std::to_string(e->hi) + "]");
     for (const auto& t : table)
       if (t.name == s.name) row.fail("name", "\"" + s.name + "\" appears twice");
     table.push_back(std::move(s));
   }
   r.finish();
-  if (table.size() != optimised_fields().size())
-    throw ConfigError(file.string() + ": expected " + std::to_string(optimised_fields().size()) +
-                      " parameters, found " + std::to_string(table.size()));
-  // Table order defines the vector order; it must be the canonical one.
-  for (std::size_t i = 0; i < table.size(); ++i)
-    if (table[i].name != optimised_names()[i])
+  if (table.size() < optimised_fields().size())
+    throw ConfigError(file.string() + ": expected the " + std::to_string(optimised_fields().size()) +
+                      " parameters of Table 1, found " + std::to_string(table.size()) + " rows");
+  // Table order defines the vector order: the 13 of Table 1 in the canonical order, then the
+  // extensions in the table's order.
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    if (i < optimised_names().size() && table[i].name != optimised_names()[i])
       throw ConfigError(file.string() + ": row " + std::to_string(i) + " must be \"" + optimised_names()[i] + "\"");
+    if (i >= optimised_names().size() && !find_extension(table[i].name))
+      throw ConfigError(file.string() + ": row " + std::to_string(i) + " (\"" + table[i].name +
+                        "\") is a Table 1 parameter out of place");
+  }
   return table;
 }
 
@@ -82,6 +125,9 @@ WalkParameters read_walk_parameters(ConfigReader& r, const std::vector<Parameter
     opt.read(name, p.*field, s.lower, s.upper);
   }
   opt.finish();
+  // An extension row's default stands in for the struct default; "fixed" may still set it.
+  for (const auto& s : table)
+    if (const auto* e = find_extension(s.name)) p.*(e->field) = s.default_value;
   ConfigReader f = r.child("fixed");
   f.read("robot_type", p.robot_type, 0, 4);
   f.read("double_support_time", p.double_support_time, 0.02, 0.5);
@@ -95,6 +141,9 @@ WalkParameters read_walk_parameters(ConfigReader& r, const std::vector<Parameter
   f.read("max_turn_change", p.max_turn_change, 0.001, 1.0);
   f.read("torso_pitch", p.torso_pitch, -0.5, 0.5);
   f.read("position_gain", p.position_gain, 0.05, 1.0);
+  f.read("velocity_feedforward", p.velocity_feedforward, 0.0, 1.0);
+  f.read("swing_linear_share", p.swing_linear_share, 0.0, 1.0);
+  f.read("joint_speed_share", p.joint_speed_share, 0.0, 4.0);
   f.read("gyro_pitch_gain", p.gyro_pitch_gain, -1.0, 1.0);
   f.read("gyro_roll_gain", p.gyro_roll_gain, -1.0, 1.0);
   f.read("zmp_gain", p.zmp_gain, -2.0, 2.0);
@@ -118,19 +167,39 @@ std::vector<double> to_vector(const WalkParameters& p) {
   return x;
 }
 
+std::vector<double> to_vector(const WalkParameters& p, const std::vector<ParameterSpec>& table) {
+  std::vector<double> x;
+  for (const auto& s : table) x.push_back(p.*field_of(s.name));
+  return x;
+}
+
+std::vector<std::string> table_names(const std::vector<ParameterSpec>& table) {
+  std::vector<std::string> n;
+  for (const auto& s : table) n.push_back(s.name);
+  return n;
+}
+
+bool is_extension_parameter(const std::string& name, double* lo, double* hi) {
+  const auto* e = find_extension(name);
+  if (e && lo) *lo = e->lo;
+  if (e && hi) *hi = e->hi;
+  return e != nullptr;
+}
+
+void set_parameter(WalkParameters& p, const std::string& name, double value) { p.*field_of(name) = value; }
+
 WalkParameters from_vector(const WalkParameters& base, const std::vector<double>& x,
                            const std::vector<ParameterSpec>& table) {
-  const auto& fields = optimised_fields();
-  if (x.size() != fields.size())
+  if (x.size() != table.size())
     throw std::invalid_argument("walk parameter vector has " + std::to_string(x.size()) + " values, expected " +
-                                std::to_string(fields.size()));
+                                std::to_string(table.size()));
   WalkParameters p = base;
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    const auto& s = spec_of(table, fields[i].first);
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const auto& s = table[i];
     if (!(x[i] >= s.lower && x[i] <= s.upper))
       throw std::invalid_argument("walk parameter " + s.name + " = " + std::to_string(x[i]) + " is outside [" +
                                   std::to_string(s.lower) + ", " + std::to_string(s.upper) + "]");
-    p.*(fields[i].second) = x[i];
+    p.*field_of(s.name) = x[i];
   }
   return p;
 }
@@ -150,7 +219,8 @@ WalkParameters blend(const WalkParameters& a, const WalkParameters& b, double al
       &P::body_height, &P::leg_length, &P::hip_height, &P::com_offset, &P::com_max,
       &P::com_next, &P::arm_swing, &P::zmp_offset, &P::double_support_time, &P::start_time,
       &P::stop_time, &P::zmp_heel, &P::zmp_toe, &P::max_side_step, &P::max_forward_change,
-      &P::max_side_change, &P::max_turn_change, &P::torso_pitch, &P::position_gain,
+      &P::max_side_change, &P::max_turn_change, &P::torso_pitch, &P::position_gain, &P::velocity_feedforward, &P::swing_linear_share,
+      &P::joint_speed_share,
       &P::gyro_pitch_gain, &P::gyro_roll_gain, &P::zmp_gain, &P::shoulder_pitch,
       &P::shoulder_roll, &P::elbow_roll};
   // Every field but robot_type is listed: a field added to WalkParameters must be added here.

@@ -23,14 +23,15 @@ double swing_height_rate(double t, double duration, double height) {
   return t <= duration / 2 ? c : -c;
 }
 
-double swing_progress(double t, double duration) {
+double swing_progress(double t, double duration, double linear_share) {
   t = std::clamp(t, 0.0, duration);
-  return t / duration - std::sin(2 * kPi * t / duration) / (2 * kPi);  // Eq. (17), D_sw = 1
+  const double harmonic = std::sin(2 * kPi * t / duration) / (2 * kPi);  // Eq. (17), D_sw = 1
+  return t / duration - (1 - linear_share) * harmonic;
 }
 
-double swing_progress_rate(double t, double duration) {
+double swing_progress_rate(double t, double duration, double linear_share) {
   if (t <= 0 || t >= duration) return 0;
-  return (1 - std::cos(2 * kPi * t / duration)) / duration;
+  return (1 - (1 - linear_share) * std::cos(2 * kPi * t / duration)) / duration;
 }
 
 }  // namespace gaitswarm::walk_engine

@@ -41,7 +41,7 @@ WalkEngine::WalkEngine(const WalkParameters& params)
     : params_(params),
       footsteps_(params),
       com_(params.body_height),
-      controller_(params.robot_type, params.position_gain),
+      controller_(params.robot_type, params.position_gain, params.velocity_feedforward),
       legs_{nao::leg_geometry(params.robot_type, Side::Left), nao::leg_geometry(params.robot_type, Side::Right)},
       blend_from_(params),
       blend_to_(params) {}
@@ -60,6 +60,7 @@ void WalkEngine::set_parameters(const WalkParameters& next, double blend_s) {
     footsteps_.set_parameters(params_);
     com_.set_height(params_.body_height);
     controller_.set_gain(params_.position_gain);
+    controller_.set_feedforward(params_.velocity_feedforward);
   }
 }
 
@@ -70,6 +71,7 @@ void WalkEngine::apply_blend() {
   footsteps_.set_parameters(params_);
   com_.set_height(params_.body_height);
   controller_.set_gain(params_.position_gain);
+  controller_.set_feedforward(params_.velocity_feedforward);
   if (alpha >= 1.0) blend_s_ = 0;
 }
 
@@ -143,7 +145,7 @@ Pose2 WalkEngine::foot_at(Side side, double t, double* height, double* swing_x) 
   const Step& st = (next_ && t >= next_->t0) ? *next_ : *current_;
   if (side == st.support.side) return st.support.pose;
   const double tau = t - st.t0;
-  const double s = swing_progress(tau, st.step_time);
+  const double s = swing_progress(tau, st.step_time, st.linear_share);
   Pose2 p;
   p.x = st.from.pose.x + s * (st.to.pose.x - st.from.pose.x);
   p.y = st.from.pose.y + s * (st.to.pose.y - st.from.pose.y);
@@ -277,7 +279,9 @@ WalkOutput WalkEngine::update(const SensorData& s, const WalkRequest& request) {
     left_ = {Side::Left, {0, params_.step_width / 2, 0}};
     right_ = {Side::Right, {0, -params_.step_width / 2, 0}};
   }
-  clock_ = elapsed_time(t0_, s.time);
+  const double elapsed = elapsed_time(t0_, s.time);
+  const bool scaling = params_.joint_speed_share > 0 && has_target_;
+  clock_ = scaling ? target_time_[0] : elapsed;
   apply_blend();
   advance(clock_, request);
 
@@ -323,9 +327,61 @@ WalkOutput WalkEngine::update(const SensorData& s, const WalkRequest& request) {
   }
   last_phase_ = phase_;
 
-  out.target = joint_targets(clock_ + 2 * nao::kCycle, s, tel);
+  if (params_.joint_speed_share > 0) {
+    out.target = scaled_targets(elapsed, s, tel);
+  } else {
+    out.target = joint_targets(clock_ + 2 * nao::kCycle, s, tel);
+    has_target_ = false;
+  }
   out.velocity = controller_.command(s.joints, out.target);
   return out;
+}
+
+double WalkEngine::speed_demand(const JointArray& target, double dt) const {
+  const nao::RobotType& rt = nao::robot_type(params_.robot_type);
+  double demand = 0;
+  for (const Side side : {Side::Left, Side::Right})
+    for (const Joint j : nao::leg_joints(side)) {
+      const auto i = static_cast<std::size_t>(nao::index(j));
+      demand = std::max(demand, std::abs(target[i] - last_target_[i]) / (dt * rt.max_speed(j)));
+    }
+  return demand;
+}
+
+JointArray WalkEngine::scaled_targets(double elapsed, const SensorData& s, Telemetry& tel) {
+  if (!has_target_) {  // the first target: real time, as without scaling
+    target_time_[0] = clock_;
+    target_time_[1] = clock_ + nao::kCycle;
+    last_elapsed_ = elapsed;
+  }
+  const double real_dt = std::max(elapsed - last_elapsed_, 0.0);
+  const double base = target_time_[1];
+  JointArray target = joint_targets(base + (has_target_ ? real_dt : nao::kCycle), s, tel);
+  double scale = 1;
+  const double limit = params_.joint_speed_share;
+  if (has_target_ && real_dt > 0 && speed_demand(target, real_dt) > limit) {
+    // Bisection for the largest plan step in [kMinScale, 1] real_dt whose targets stay in the
+    // limit; below kMinScale the walk would nearly stop, so that floor is taken as it is.
+    constexpr double kMinScale = 0.1;
+    double lo = kMinScale, hi = 1;
+    Telemetry scratch = tel;
+    if (speed_demand(joint_targets(base + lo * real_dt, s, scratch), real_dt) <= limit) {
+      for (int it = 0; it < 6; ++it) {
+        const double mid = (lo + hi) / 2;
+        (speed_demand(joint_targets(base + mid * real_dt, s, scratch), real_dt) <= limit ? lo : hi) = mid;
+      }
+    }
+    scale = lo;
+    target = joint_targets(base + scale * real_dt, s, tel);
+  }
+  const double te = base + (has_target_ ? scale * real_dt : nao::kCycle);
+  target_time_[0] = target_time_[1];
+  target_time_[1] = te;
+  last_elapsed_ = elapsed;
+  last_target_ = target;
+  has_target_ = true;
+  tel.time_scale = scale;
+  return target;
 }
 
 }  // namespace gaitswarm::walk_engine

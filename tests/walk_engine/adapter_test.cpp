@@ -89,5 +89,18 @@ TEST(ParameterFiles, AcceptsWalkConfigTrainingResultAndPlainObject) {
                gaitswarm::ConfigError);
   EXPECT_THROW(we::load_walk_parameter_file(write("range.json", R"({"parameters": {"step_length": 0.5}})"), base, table),
                gaitswarm::ConfigError);
+  // A result trained with extension rows, read through the 13-row table: the extension values
+  // apply within their documented ranges; outside them, or unknown fixed names, are errors.
+  const auto ext = we::load_walk_parameter_file(
+      write("ext.json", R"({"parameters": {"step_length": 0.1, "velocity_feedforward": 0.4, "double_support_time": 0.03}})"),
+      base, table);
+  EXPECT_DOUBLE_EQ(ext.velocity_feedforward, 0.4);
+  EXPECT_DOUBLE_EQ(ext.double_support_time, 0.03);
+  EXPECT_DOUBLE_EQ(ext.step_length, 0.1);
+  EXPECT_THROW(we::load_walk_parameter_file(write("ext_range.json", R"({"parameters": {"velocity_feedforward": 2}})"), base,
+                                            table),
+               gaitswarm::ConfigError);
+  EXPECT_THROW(we::load_walk_parameter_file(write("ext_fixed.json", R"({"parameters": {"stop_time": 0.2}})"), base, table),
+               gaitswarm::ConfigError);
   std::filesystem::remove_all(dir);
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -44,6 +45,76 @@ TEST(JointController, CompensatesTheOneCycleDelay) {
   EXPECT_EQ(v[static_cast<std::size_t>(nao::index(nao::Joint::LToePitch))], 0.0);  // type 0 has no toes
   EXPECT_THROW(we::JointController(0, 0.0), std::invalid_argument);
   EXPECT_THROW(we::JointController(9, 1.0), std::out_of_range);
+}
+
+// A target moving at a constant rate w: the proportional law lags by (1 - gain) / gain * w * dt in
+// steady state, the feed-forward law (f = 1) not at all, f = 0.5 by half the proportional lag.
+TEST(JointController, FeedForwardRemovesTheRampLag) {
+  const std::size_t knee = static_cast<std::size_t>(nao::index(nao::Joint::LKneePitch));
+  const double w = 1.5, gain = 0.6;  // rad/s, well inside the 6.14 rad/s limit
+  auto steady_lag = [&](double ff) {
+    we::JointController c(0, gain, ff);
+    IdealJoints j;
+    we::JointArray target{};
+    double lag = 0;
+    for (int k = 0; k < 60; ++k) {
+      j.apply_and_step();
+      target[knee] = -2.0 + w * nao::kCycle * (k + 2);  // the target for frame k+2
+      j.pending.push_back(c.command(j.q, target));
+      lag = (-2.0 + w * nao::kCycle * k) - j.q[knee];  // target at frame k minus q(k)
+    }
+    return lag;
+  };
+  // With the one-cycle delay and no feed-forward: e = (1-g)/g * w * dt (Eq. in joint_controller.hpp).
+  EXPECT_NEAR(steady_lag(0.0), (1 - gain) / gain * w * nao::kCycle, 1e-9);
+  EXPECT_NEAR(steady_lag(1.0), 0.0, 1e-9);
+  EXPECT_NEAR(steady_lag(0.5), 0.5 * (1 - gain) / gain * w * nao::kCycle, 1e-9);
+  EXPECT_THROW(we::JointController(0, 0.6, 1.5), std::invalid_argument);
+  EXPECT_THROW(we::JointController(0, 0.6, -0.1), std::invalid_argument);
+}
+
+// Joint-speed time scaling: with joint_speed_share = 0.5 no leg target moves faster than half
+// its joint's max speed from one cycle to the next, the plan clock slows where the unscaled plan
+// would (time_scale < 1) and the walk still advances, by less than the unscaled one.
+TEST(WalkEngine, JointSpeedShareBoundsThePlannedJointSpeeds) {
+  auto walk = [](double share, double* max_demand, double* min_scale) {
+    we::WalkParameters p;
+    p.joint_speed_share = share;
+    we::WalkEngine engine(p);
+    IdealJoints j;
+    we::SensorData s;
+    we::JointArray last{};
+    *max_demand = 0;
+    *min_scale = 1;
+    double com_x = 0;
+    for (int k = 0; k < 250; ++k) {
+      j.apply_and_step();
+      s.time = 0.02 * k;
+      s.joints = j.q;
+      const auto o = engine.update(s, we::WalkRequest{1.0, 0, 0});
+      j.pending.push_back(o.velocity);
+      if (k > 0)
+        for (const auto side : {nao::Side::Left, nao::Side::Right})
+          for (const auto jt : nao::leg_joints(side)) {
+            const auto i = static_cast<std::size_t>(nao::index(jt));
+            *max_demand = std::max(*max_demand, std::abs(o.target[i] - last[i]) / (0.02 * nao::robot_type(0).max_speed(jt)));
+          }
+      last = o.target;
+      *min_scale = std::min(*min_scale, o.telemetry.time_scale);
+      com_x = o.telemetry.com_planned.x();
+    }
+    return com_x;
+  };
+  double demand_free = 0, demand_capped = 0, scale_free = 0, scale_capped = 0;
+  const double x_free = walk(0.0, &demand_free, &scale_free);
+  const double x_capped = walk(0.5, &demand_capped, &scale_capped);
+  EXPECT_GT(demand_free, 0.5);            // the default plan asks for more than half the max speed
+  EXPECT_LE(demand_capped, 0.5 + 1e-9);   // the scaled one never does
+  EXPECT_EQ(scale_free, 1.0);
+  EXPECT_LT(scale_capped, 1.0);
+  EXPECT_GE(scale_capped, 0.1);
+  EXPECT_GT(x_capped, 0.3);
+  EXPECT_LT(x_capped, x_free);
 }
 
 TEST(WalkEngine, WalksForwardWithContinuousPlanAndEvents) {

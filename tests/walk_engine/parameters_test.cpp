@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
 #include "gaitswarm/common/error.hpp"
 
 namespace we = gaitswarm::walk_engine;
@@ -17,6 +21,49 @@ TEST(WalkParameters, TableHasThe13PaperParametersAndDefaultsInsideTheirBounds) {
     EXPECT_LT(s.lower, s.upper) << s.name;
     EXPECT_FALSE(s.meaning.empty());
   }
+}
+
+// Extension rows: after the 13, fixed parameters an optimiser may move too; the vector follows
+// the table's rows; misplaced, repeated or out-of-range extension rows are rejected.
+TEST(WalkParameters, ExtensionRowsFollowTheThirteen) {
+  const auto table = we::load_parameter_table(kDir + "parameters_ext.json");
+  ASSERT_EQ(table.size(), 18u);
+  const auto names = we::table_names(table);
+  EXPECT_EQ(names[13], "double_support_time");
+  EXPECT_EQ(names[16], "velocity_feedforward");
+  const auto p = we::load_walk_parameters(kDir + "default.json", table);
+  auto x = we::to_vector(p, table);
+  ASSERT_EQ(x.size(), 18u);
+  EXPECT_EQ(x[13], p.double_support_time);
+  x[16] = 0.75;  // velocity_feedforward
+  x[0] = 0.09;   // step_length
+  const auto q = we::from_vector(p, x, table);
+  EXPECT_EQ(q.velocity_feedforward, 0.75);
+  EXPECT_EQ(q.step_length, 0.09);
+  EXPECT_EQ(we::to_vector(q, table), x);
+  EXPECT_THROW(we::from_vector(p, we::to_vector(p), table), std::invalid_argument);  // 13 values for 18 rows
+
+  const auto dir = std::filesystem::temp_directory_path() / ("ext_table_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  std::filesystem::create_directories(dir);
+  nlohmann::json base = nlohmann::json::parse(std::ifstream(kDir + "parameters.json"));
+  auto with_row = [&](const nlohmann::json& row, bool first) {
+    nlohmann::json t = base;
+    auto& rows = t["parameters"];
+    rows.insert(first ? rows.begin() : rows.end(), row);
+    const auto f = dir / "table.json";
+    std::ofstream(f) << t.dump();
+    return f;
+  };
+  const nlohmann::json ok = {{"name", "torso_pitch"}, {"unit", "rad"}, {"lower", 0.0}, {"upper", 0.2}, {"default", 0.05}, {"meaning", "lean"}};
+  EXPECT_EQ(we::load_parameter_table(with_row(ok, false)).size(), 14u);
+  EXPECT_THROW(we::load_parameter_table(with_row(ok, true)), gaitswarm::ConfigError);  // before the 13
+  nlohmann::json wide = ok;
+  wide["upper"] = 0.9;  // torso_pitch is read in [-0.5, 0.5]
+  EXPECT_THROW(we::load_parameter_table(with_row(wide, false)), gaitswarm::ConfigError);
+  nlohmann::json stop = ok;
+  stop["name"] = "stop_time";  // not an extension
+  EXPECT_THROW(we::load_parameter_table(with_row(stop, false)), gaitswarm::ConfigError);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(WalkParameters, DefaultFileLoadsAndRoundTripsThroughTheVector) {
@@ -50,6 +97,17 @@ TEST(WalkParameters, UnknownKeysAndOutOfRangeValuesAreRejected) {
   const auto p = we::read_walk_parameters(ok, table);
   EXPECT_EQ(p.step_time, 0.2);
   EXPECT_EQ(p.robot_type, 3);
+  // The tracking extensions: [0, 1] each, 0 (the paper's engine) when absent.
+  EXPECT_EQ(p.velocity_feedforward, 0.0);
+  EXPECT_EQ(p.swing_linear_share, 0.0);
+  auto ext = gaitswarm::ConfigReader::from_string(R"({"fixed": {"velocity_feedforward": 1.0, "swing_linear_share": 0.5}})");
+  const auto e = we::read_walk_parameters(ext, table);
+  EXPECT_EQ(e.velocity_feedforward, 1.0);
+  EXPECT_EQ(e.swing_linear_share, 0.5);
+  for (const char* bad : {R"({"fixed": {"velocity_feedforward": 1.2}})", R"({"fixed": {"swing_linear_share": -0.1}})"}) {
+    auto r = gaitswarm::ConfigReader::from_string(bad);
+    EXPECT_THROW(we::read_walk_parameters(r, table), gaitswarm::ConfigError) << bad;
+  }
 }
 
 // docs/walk_engine.md "What changed": the double support carries the COM at the single-support

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace we = gaitswarm::walk_engine;
 
 namespace {
@@ -43,6 +45,28 @@ TEST(Swing, PeaksAtMidStepAndIsContinuous) {
     EXPECT_NEAR((we::swing_progress(t + h, T) - we::swing_progress(t - h, T)) / (2 * h), we::swing_progress_rate(t, T),
                 1e-5);
   }
+}
+
+// The time-scaled Eq. (17): same ends and midpoint, peak rate (2 - b) / T_s at mid-swing, b = 1 a
+// straight line, rate equal to the numerical derivative.
+TEST(Swing, LinearShareScalesThePeakRate) {
+  const double T = 0.12;
+  for (double b : {0.0, 0.3, 0.7, 1.0}) {
+    EXPECT_NEAR(we::swing_progress(0, T, b), 0.0, 1e-12);
+    EXPECT_NEAR(we::swing_progress(T, T, b), 1.0, 1e-12);
+    EXPECT_NEAR(we::swing_progress(T / 2, T, b), 0.5, 1e-12);
+    EXPECT_NEAR(we::swing_progress_rate(T / 2, T, b), (2 - b) / T, 1e-9);
+    double peak = 0;
+    for (double t = 0.0005; t < T; t += 0.0005) {
+      peak = std::max(peak, we::swing_progress_rate(t, T, b));
+      const double h = 1e-7;
+      EXPECT_NEAR((we::swing_progress(t + h, T, b) - we::swing_progress(t - h, T, b)) / (2 * h),
+                  we::swing_progress_rate(t, T, b), 1e-5);
+    }
+    EXPECT_NEAR(peak, (2 - b) / T, 1e-6);
+  }
+  EXPECT_NEAR(we::swing_progress(0.03, T, 1.0), 0.25, 1e-12);             // b = 1: linear
+  EXPECT_NEAR(we::swing_progress(0.03, T, 0.0), we::swing_progress(0.03, T), 0.0);  // b = 0: Eq. (17)
 }
 
 }  // namespace

@@ -43,6 +43,9 @@ struct WalkParameters {
   double max_turn_change = 0.0873;     ///< max change of the turn per step, rad
   double torso_pitch = 0.0;            ///< forward lean of the torso, rad
   double position_gain = 0.9;          ///< fraction of the joint error removed per cycle (0..1]
+  double velocity_feedforward = 0.0;   ///< fraction of the planned joint motion commanded directly [0..1]
+  double swing_linear_share = 0.0;     ///< time scaling of Eq. (17) toward a constant rate [0..1]
+  double joint_speed_share = 0.0;      ///< plan time slows so no leg target moves faster than this share of max speed (0: off) [0..1]
   double gyro_pitch_gain = 0.0;        ///< ankle pitch += gain * pitch rate, s
   double gyro_roll_gain = 0.0;         ///< ankle/hip roll += gain * roll rate, s
   double zmp_gain = 0.0;               ///< COM shift per m of measured-minus-planned ZMP error
@@ -70,7 +73,10 @@ struct ParameterSpec {
 };
 
 /// The optimised parameters' table. Throws ConfigError on unknown names, missing rows (all 13
-/// names must appear exactly once), lower > upper or a default outside its bounds.
+/// names must appear exactly once, first, in optimised_names() order), lower > upper or a default
+/// outside its bounds. After the 13 a table may add extension rows: fixed parameters optimised too
+/// (double_support_time, torso_pitch, position_gain, velocity_feedforward, swing_linear_share,
+/// gyro_pitch_gain, gyro_roll_gain), each at most once and within its documented range.
 std::vector<ParameterSpec> load_parameter_table(const std::filesystem::path& file);
 
 /// The 13 names in table order (the order of an optimiser's vector).
@@ -81,9 +87,17 @@ const std::vector<std::string>& optimised_names();
 WalkParameters read_walk_parameters(ConfigReader& reader, const std::vector<ParameterSpec>& table);
 WalkParameters load_walk_parameters(const std::filesystem::path& file, const std::vector<ParameterSpec>& table);
 
-/// Optimiser vector (optimised_names() order) <-> parameters. from_vector throws
-/// std::invalid_argument on a wrong size or a value outside the table's bounds.
+/// Optimiser vector (the table's row order: optimised_names(), then its extension rows) <->
+/// parameters. from_vector throws std::invalid_argument on a wrong size or a value outside the
+/// table's bounds. The one-argument to_vector gives the 13 of Table 1.
 std::vector<double> to_vector(const WalkParameters& p);
+std::vector<double> to_vector(const WalkParameters& p, const std::vector<ParameterSpec>& table);
+/// The table's names in row order (optimiser vector order).
+std::vector<std::string> table_names(const std::vector<ParameterSpec>& table);
+/// True for the names an extension row may carry; `lo`/`hi` (optional) get its allowed range.
+bool is_extension_parameter(const std::string& name, double* lo = nullptr, double* hi = nullptr);
+/// Sets a Table-1 or extension parameter by name; std::invalid_argument for other names.
+void set_parameter(WalkParameters& p, const std::string& name, double value);
 WalkParameters from_vector(const WalkParameters& base, const std::vector<double>& x,
                            const std::vector<ParameterSpec>& table);
 

@@ -56,6 +56,7 @@ struct Telemetry {
   double swing_z = 0;                  ///< swing foot height, m
   Pose2 left_foot, right_foot;         ///< planned feet
   bool ik_ok = true;                   ///< both legs reached their targets
+  double time_scale = 1;               ///< plan time advanced per real time this cycle (joint_speed_share)
 };
 
 /// Start of every double support (paper Eq. 25): COM and both feet.
@@ -107,9 +108,11 @@ class WalkEngine {
     int index = 0;
     double step_time = 0;     ///< its single-support time T_s (the value when it was planned), s
     double swing_height = 0;  ///< its swing height H_sw, m
+    double linear_share = 0;  ///< its swing time scaling (swing_progress)
   };
   Step make_step(const Footstep& support, const Footstep& from, const Footstep& to, double t0, int index) const {
-    return Step{support, from, to, t0, index, params_.step_time, params_.swing_height};
+    return Step{support, from, to, t0, index, params_.step_time, params_.swing_height,
+                params_.swing_linear_share};
   }
   void apply_blend();
   void start_walking(double t, const WalkRequest& request);
@@ -117,6 +120,12 @@ class WalkEngine {
   void advance(double t, const WalkRequest& request);
   Pose2 foot_at(nao::Side side, double t, double* height, double* swing_x) const;
   JointArray joint_targets(double t, const SensorData& s, Telemetry& tel);
+  /// The plan time of the target for frame k+2 and the targets there, with the time scaling of
+  /// joint_speed_share (docs/walk_engine.md "Joint-speed time scaling").
+  JointArray scaled_targets(double elapsed, const SensorData& s, Telemetry& tel);
+  /// Largest leg-joint target speed from last_target_ to `target` over `dt`, in shares of each
+  /// joint's max speed.
+  double speed_demand(const JointArray& target, double dt) const;
   /// Measured feet, COM and COP (telemetry fields *_measured, cop_measured). The support foot
   /// (more vertical force; the planned one when unloaded) is taken at its planned pose, the
   /// torso and the other foot follow from the measured joint angles by FK.
@@ -133,6 +142,12 @@ class WalkEngine {
   double stop_end_ = 0;              ///< end of the final double support
   double t0_ = -1;                   ///< time of the first update
   double clock_ = 0;                 ///< plan time of this frame
+  // Time scaling (joint_speed_share > 0): the plan times of the last two targets (frames k, k+1),
+  // the real time of the last update and the last target.
+  double target_time_[2] = {0, 0};
+  double last_elapsed_ = 0;
+  bool has_target_ = false;
+  JointArray last_target_{};
   Eigen::Vector2d zmp_error_{0, 0};  ///< low-passed measured-minus-planned ZMP
   WalkPhase last_phase_ = WalkPhase::Standing;
   WalkParameters blend_from_, blend_to_;  ///< parameter switch: from -> to over blend_s_
