@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "gaitswarm/walk_engine/parameter_files.hpp"
 #include "gaitswarm/walk_engine/parameters.hpp"
 #include "walk_trial.hpp"
 
@@ -79,6 +80,28 @@ void write_telemetry(std::ostream& out, const bench::CycleView& c, int robot_typ
       << c.yaw_true << ' ' << saturated << ' ' << tl.left_measured_z << ' ' << tl.right_measured_z << '\n';
 }
 
+/// One line per cycle of every leg joint's target (for frame k+2), measured angle (frame k) and
+/// commanded velocity, rad and rad/s: the joint tracking and speed use of docs/walk_engine.md.
+void write_joints(std::ostream& out, const bench::CycleView& c) {
+  out << c.time;
+  for (const auto side : {nao::Side::Left, nao::Side::Right})
+    for (const auto j : nao::leg_joints(side)) {
+      const auto i = static_cast<std::size_t>(nao::index(j));
+      out << ' ' << c.output.target[i] << ' ' << c.sense.joint_angle[i] << ' ' << c.output.velocity[i];
+    }
+  out << ' ' << c.output.telemetry.time_scale << '\n';
+}
+
+std::string joints_header() {
+  std::string h = "t";
+  for (const auto side : {nao::Side::Left, nao::Side::Right})
+    for (const auto j : nao::leg_joints(side)) {
+      const std::string n(nao::info(j).perceptor);
+      h += " " + n + "_target " + n + "_q " + n + "_v";
+    }
+  return h + " time_scale\n";
+}
+
 /// Each joint's measured range while walking and how often it is within 1 deg of a stop.
 struct JointRanges {
   std::array<double, nao::kJointCount> q_min, q_max, near_stop{};
@@ -114,11 +137,11 @@ struct JointRanges {
 int main(int argc, char** argv) {
   CLI::App app{"walk engine against the embedded simulator"};
   std::string params_file = "configs/walk/default.json", table_file = "configs/walk/parameters.json";
-  std::string csv, path_text;
+  std::string csv, joints_csv, path_text;
   int trials = 1;
   unsigned seed = 1;
   double distance = 15, max_time = 60, forward = 1.0, side = 0, turn = 0, noise_xy = 0.05, noise_yaw = 0.17;
-  app.add_option("--params", params_file);
+  app.add_option("--params", params_file, "walk config or training result (over configs/walk/default.json)");
   app.add_option("--table", table_file);
   app.add_option("--trials", trials);
   app.add_option("--seed", seed);
@@ -131,6 +154,7 @@ int main(int argc, char** argv) {
   app.add_option("--noise-xy", noise_xy, "start position noise (m), like beam noise");
   app.add_option("--noise-yaw", noise_yaw, "start yaw noise (rad)");
   app.add_option("--csv", csv, "telemetry of the first trial");
+  app.add_option("--joints-csv", joints_csv, "leg joints of the first trial: target, measured angle, commanded velocity");
   std::string waypoints_text;
   bool no_steer = false, absolute_yaw = false;
   std::string physics = "exact";
@@ -144,7 +168,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   const auto table = we::load_parameter_table(table_file);
-  const auto params = we::load_walk_parameters(params_file, table);
+  // A walk config, or a training result over configs/walk/default.json (as gaitswarm eval reads it).
+  const auto params =
+      we::load_walk_parameter_file(params_file, we::load_walk_parameters("configs/walk/default.json", table), table);
   bench::WalkPlan plan;
   plan.forward = forward;
   plan.side = side;
@@ -160,6 +186,11 @@ int main(int argc, char** argv) {
     out << "t phase support step com_x com_y zmp_x zmp_y cop_x cop_y swing_x swing_z torso_x torso_y torso_z "
            "lf_x lf_y rf_x rf_y comm_x comm_y lfm_x lfm_y rfm_x rfm_y yaw_est yaw_true saturated lfm_z rfm_z\n";
   }
+  std::ofstream jout;
+  if (!joints_csv.empty()) {
+    jout.open(joints_csv);
+    jout << joints_header();
+  }
   int falls = 0;
   double sum_speed = 0, min_speed = 1e9, max_speed = 0, sum_turn_rate = 0, sum_path = 0;
   for (int trial = 0; trial < trials; ++trial) {
@@ -170,9 +201,10 @@ int main(int argc, char** argv) {
     tp.max_time = max_time;
     JointRanges ranges;
     bench::CycleObserver observe;
-    if (trial == 0 && (out.is_open() || joint_ranges)) {
+    if (trial == 0 && (out.is_open() || jout.is_open() || joint_ranges)) {
       observe = [&](const bench::CycleView& c) {
         if (out.is_open()) write_telemetry(out, c, params.robot_type);
+        if (jout.is_open()) write_joints(jout, c);
         if (joint_ranges && c.walking) ranges.add(c.sense);
       };
     }
