@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   const net::Token token("bench-token-0123456789");
   net::asio::io_context io;
   master::MasterOptions mo;
-  mo.config = agent_client::parse_train_config(cfg, "bench");
+  mo.config = problem::parse_train_config(cfg, "bench");
   mo.out_dir = dir;
   master::Master m(io, mo, token);
   bool done = false;

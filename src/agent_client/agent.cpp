@@ -144,7 +144,7 @@ std::error_code Agent::on_message(const net::Envelope& e) {
 std::error_code Agent::on_params(const net::Params& p) {
   try {
     if (!config_) {
-      config_ = parse_train_config(p.config, "params.config");
+      config_ = problem::parse_train_config(p.config, "params.config");
       backend_ = opt_.make_backend ? opt_.make_backend(*config_) : make_backend(*config_, opt_.sim);
     }
     if (p.particle < 0 || p.particle >= config_->agents_per_group() || p.group < 0) {

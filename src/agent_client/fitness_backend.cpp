@@ -23,15 +23,7 @@ class FunctionBackend final : public FitnessBackend {
 
   const pso::SearchBox& box() const override { return box_; }
   const pso::SearchBox& init_box() const override { return init_box_; }
-  std::vector<std::string> parameter_names() const override {
-    std::vector<std::string> names;
-    for (std::size_t d = 0; d < f_.dimension(); ++d) {
-      std::string n = std::to_string(d);
-      n.insert(n.begin(), 'x');  // (not "x" + ...: GCC 12 -Wrestrict false positive)
-      names.push_back(std::move(n));
-    }
-    return names;
-  }
+  std::vector<std::string> parameter_names() const override { return problem::default_names(f_.dimension()); }
   Evaluation evaluate(std::span<const double> x, std::uint64_t) override {
     const auto start = std::chrono::steady_clock::now();
     Evaluation e;
@@ -51,7 +43,7 @@ class FunctionBackend final : public FitnessBackend {
 
 }  // namespace
 
-std::unique_ptr<FitnessBackend> make_backend(const TrainConfig& config, const SimulatorEndpoint& sim) {
+std::unique_ptr<FitnessBackend> make_backend(const problem::TrainConfig& config, const SimulatorEndpoint& sim) {
   const auto& o = config.run.objective;
   if (o.is_gait()) {
     return make_nao_backend(config, sim);
@@ -63,9 +55,10 @@ std::unique_ptr<FitnessBackend> make_backend(const TrainConfig& config, const Si
   }
 }
 
-std::optional<pso::SearchBox> search_box(const TrainConfig& config) noexcept {
+std::optional<problem::Description> describe_problem(const problem::TrainConfig& config) noexcept {
+  if (!config.run.objective.is_gait()) return problem::describe_benchmark(config);
   try {
-    return make_backend(config)->box();
+    return describe_gait(config);
   } catch (const std::exception&) {
     return std::nullopt;
   }

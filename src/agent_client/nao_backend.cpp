@@ -7,80 +7,53 @@
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/fitness/backend.hpp"
 #include "gaitswarm/fitness/config.hpp"
+#include "gaitswarm/fitness/gait_files.hpp"
 #include "gaitswarm/walk_engine/parameter_files.hpp"
 #include "gaitswarm/walk_engine/parameters.hpp"
 
 namespace gaitswarm::agent_client {
 
-namespace fs = std::filesystem;
-
-fs::path resolve_config_path(const std::string& path) {
-  const fs::path p(path);
-  if (fs::exists(p)) return p;
-  if (p.is_absolute()) throw ConfigError(path + ": no such file");
-  fs::path rel = p;
-  if (auto it = p.begin(); it != p.end() && *it == "configs") {
-    rel.clear();
-    for (++it; it != p.end(); ++it) rel /= *it;
-  }
-  fs::path dir;
-  try {
-    dir = walk_engine::find_config_dir();
-  } catch (const ConfigError& e) {
-    throw ConfigError(path + ": not found in the working directory, and " + e.what());
-  }
-  if (fs::exists(dir / rel)) return dir / rel;
-  throw ConfigError(path + ": not found in the working directory nor in " + dir.string());
-}
 
 namespace {
 
-/// The base walk of a gait objective. A walk config ({optimised, fixed}) is read as it is; a
-/// training result (best.json: {parameters, describe.base}) overlays its parameters on the
-/// base it was trained from (describe.base, else configs/walk/default.json), so that layered
-/// learning keeps the fixed parameters of stage 1 in stage 2.
-walk_engine::WalkParameters load_base(const std::string& path, const std::vector<walk_engine::ParameterSpec>& table,
-                                      int depth = 0) {
-  const fs::path file = resolve_config_path(path);
-  ConfigReader r = ConfigReader::from_file(file);
-  const nlohmann::json& j = r.json();
-  walk_engine::WalkParameters under{};
-  if (j.is_object() && j.contains("parameters")) {
-    if (depth > 8) throw ConfigError(file.string() + ": describe.base chain is too long (a loop?)");
-    std::string below = "configs/walk/default.json";
-    if (auto d = j.find("describe"); d != j.end() && d->is_object() && d->contains("base") && d->at("base").is_string())
-      below = d->at("base").get<std::string>();
-    under = load_base(below, table, depth + 1);
+/// The box of the optimised parameters from the table, the init box `spread` x (upper - lower)
+/// around the base walk (clipped to the box), their names, the base walk as start point.
+problem::Description gait_description(const std::vector<walk_engine::ParameterSpec>& table,
+                                      const walk_engine::WalkParameters& base, double spread) {
+  problem::Description d;
+  d.names = walk_engine::optimised_names();
+  const std::vector<double> start = walk_engine::to_vector(base);
+  for (std::size_t i = 0; i < d.names.size(); ++i) {
+    const auto spec = std::find_if(table.begin(), table.end(), [&](const auto& s) { return s.name == d.names[i]; });
+    d.box.lower.push_back(spec->lower);
+    d.box.upper.push_back(spec->upper);
+    const double half = spread * (spec->upper - spec->lower);
+    d.init_box.lower.push_back(std::max(spec->lower, start[i] - half));
+    d.init_box.upper.push_back(std::min(spec->upper, start[i] + half));
   }
-  return walk_engine::load_walk_parameter_file(file, under, table);
+  d.start_point = pso::Point(start.begin(), start.end());
+  return d;
 }
 
 class NaoEpisodeBackend final : public FitnessBackend {
  public:
-  NaoEpisodeBackend(const TrainConfig& config, const SimulatorEndpoint& sim)
-      : table_(walk_engine::load_parameter_table(resolve_config_path(config.run.objective.parameter_space))),
-        base_(load_base(config.run.objective.base, table_)),
+  NaoEpisodeBackend(const problem::TrainConfig& config, const SimulatorEndpoint& sim)
+      : table_(walk_engine::load_parameter_table(fitness::resolve_config_path(config.run.objective.parameter_space))),
+        base_(fitness::load_gait_file(config.run.objective.base, table_)),
         backend_(runner_options(config, sim, base_), base_, table_),
-        base_file_(config.run.objective.base) {
+        base_file_(config.run.objective.base),
+        problem_(gait_description(table_, base_, config.run.objective.init_spread)) {
     if (const auto& obj = config.run.objective; obj.switch_from_base)
       switch_ = {{"turn_rate", obj.switch_turn_rate}, {"blend_s", obj.switch_blend_s}};
-    const auto& names = walk_engine::optimised_names();
-    const std::vector<double> start = walk_engine::to_vector(base_);
-    const double spread = config.run.objective.init_spread;
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      const auto spec = std::find_if(table_.begin(), table_.end(), [&](const auto& s) { return s.name == names[i]; });
-      box_.lower.push_back(spec->lower);
-      box_.upper.push_back(spec->upper);
-      const double half = spread * (spec->upper - spec->lower);
-      init_.lower.push_back(std::max(spec->lower, start[i] - half));
-      init_.upper.push_back(std::min(spec->upper, start[i] + half));
-      units_[names[i]] = spec->unit;
+    for (const auto& name : problem_.names) {
+      const auto spec = std::find_if(table_.begin(), table_.end(), [&](const auto& s) { return s.name == name; });
+      units_[name] = spec->unit;
     }
   }
 
-  const pso::SearchBox& box() const override { return box_; }
-  const pso::SearchBox& init_box() const override { return init_; }
-  std::vector<std::string> parameter_names() const override { return walk_engine::optimised_names(); }
+  const pso::SearchBox& box() const override { return problem_.box; }
+  const pso::SearchBox& init_box() const override { return problem_.init_box; }
+  std::vector<std::string> parameter_names() const override { return problem_.names; }
 
   Evaluation evaluate(std::span<const double> x, std::uint64_t seed) override {
     // fitness::EvaluationError (reset failed twice, simulator lost) propagates: the agent
@@ -92,13 +65,10 @@ class NaoEpisodeBackend final : public FitnessBackend {
     return e;
   }
 
-  std::optional<pso::Point> start_point() const override {
-    const std::vector<double> v = walk_engine::to_vector(base_);
-    return pso::Point(v.begin(), v.end());
-  }
+  std::optional<pso::Point> start_point() const override { return problem_.start_point; }
 
   nlohmann::json describe(std::span<const double> x) const override {
-    if (x.size() != box_.dimension()) return nullptr;
+    if (x.size() != problem_.box.dimension()) return nullptr;
     nlohmann::json units = units_;
     nlohmann::json d = {{"units", units}, {"robot_type", base_.robot_type}, {"base", base_file_}};
     // The switch this set was trained with (the base is then the straight set).
@@ -107,9 +77,9 @@ class NaoEpisodeBackend final : public FitnessBackend {
   }
 
  private:
-  static fitness::RunnerOptions runner_options(const TrainConfig& config, const SimulatorEndpoint& sim,
+  static fitness::RunnerOptions runner_options(const problem::TrainConfig& config, const SimulatorEndpoint& sim,
                                                const walk_engine::WalkParameters& base) {
-    auto ro = fitness::make_runner_options(fitness::load_fitness_config(resolve_config_path(config.run.objective.fitness)),
+    auto ro = fitness::make_runner_options(fitness::load_fitness_config(fitness::resolve_config_path(config.run.objective.fitness)),
                                            base.robot_type, sim.host, sim.port, sim.monitor_port);
     const auto& obj = config.run.objective;
     if (obj.switch_from_base) ro.gait_switch = fitness::GaitSwitch{base, obj.switch_turn_rate, obj.switch_blend_s};
@@ -119,15 +89,25 @@ class NaoEpisodeBackend final : public FitnessBackend {
   std::vector<walk_engine::ParameterSpec> table_;
   walk_engine::WalkParameters base_;
   fitness::NaoFitnessBackend backend_;
-  pso::SearchBox box_, init_;
   std::string base_file_;
+  problem::Description problem_;
   nlohmann::json switch_;  ///< {turn_rate, blend_s} with switch_from_base, else null
   std::map<std::string, std::string> units_;
 };
 
 }  // namespace
 
-std::unique_ptr<FitnessBackend> make_nao_backend(const TrainConfig& config, const SimulatorEndpoint& sim) {
+problem::Description describe_gait(const problem::TrainConfig& config) {
+  const auto& obj = config.run.objective;
+  try {
+    const auto table = walk_engine::load_parameter_table(fitness::resolve_config_path(obj.parameter_space));
+    return gait_description(table, fitness::load_gait_file(obj.base, table), obj.init_spread);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("gait objective: ") + e.what());
+  }
+}
+
+std::unique_ptr<FitnessBackend> make_nao_backend(const problem::TrainConfig& config, const SimulatorEndpoint& sim) {
   try {
     return std::make_unique<NaoEpisodeBackend>(config, sim);
   } catch (const std::invalid_argument& e) {

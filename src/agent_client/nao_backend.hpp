@@ -9,11 +9,11 @@
 namespace gaitswarm::agent_client {
 
 /// Throws ConfigError when a file of the objective cannot be found or read.
-std::unique_ptr<FitnessBackend> make_nao_backend(const TrainConfig& config, const SimulatorEndpoint& sim);
+std::unique_ptr<FitnessBackend> make_nao_backend(const problem::TrainConfig& config, const SimulatorEndpoint& sim);
 
-/// Where a config path of a run config points: as given if it exists (absolute or relative to
-/// the working directory), else inside walk_engine::find_config_dir() (a leading "configs/"
-/// removed). Throws ConfigError naming both places if neither exists.
-std::filesystem::path resolve_config_path(const std::string& path);
+/// The gait objective's description: the table's box of the optimised parameters, the init box
+/// (objective.init_spread around the base walk, clipped to the box), their names and the base
+/// walk as start point. Throws ConfigError when a file cannot be found or read.
+problem::Description describe_gait(const problem::TrainConfig& config);
 
 }  // namespace gaitswarm::agent_client

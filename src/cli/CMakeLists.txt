@@ -5,7 +5,7 @@ add_executable(gaitswarm
 target_include_directories(gaitswarm PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gaitswarm PRIVATE gaitswarm::warnings CLI11::CLI11 gaitswarm::common gaitswarm::nao)
 # Every area library that exists is linked into the one executable.
-foreach(area simspark sim walk_engine fitness pso optim net master slave_swap agent_client report)
+foreach(area simspark sim walk_engine fitness pso optim problem net master slave_swap agent_client report)
   if(TARGET gaitswarm::${area})
     target_link_libraries(gaitswarm PRIVATE gaitswarm::${area})
   endif()

@@ -29,9 +29,10 @@
 #include "cli/commands.hpp"
 #include "cli/compare_config.hpp"
 #include "cli/compare_workers.hpp"
-#include "gaitswarm/agent_client/run_files.hpp"
+#include "gaitswarm/common/run_files.hpp"
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/common/log.hpp"
+#include "gaitswarm/fitness/gait_files.hpp"
 #include "gaitswarm/walk_engine/parameter_files.hpp"
 #include "gaitswarm/walk_engine/parameters.hpp"
 
@@ -115,7 +116,7 @@ void write_curves(const fs::path& dir, const std::vector<RunRecord>& runs, bool 
   for (const auto& r : runs)
     for (const auto& [e, c] : r.trace)
       if (std::isfinite(c)) os << optim::to_string(r.algorithm) << "," << r.seed << "," << e << "," << to_fitness(c, gait) << "\n";
-  agent_client::atomic_write_file(dir / "curves.csv", os.str());
+  gaitswarm::atomic_write_file(dir / "curves.csv", os.str());
 }
 
 /// Best-so-far fitness of one run after `e` evaluations (the last batch that ended at or before e).
@@ -171,8 +172,8 @@ std::vector<std::string> write_plot(const fs::path& dir, const CompareConfig& cf
     dat << "\n\n";
     plotted.push_back(name);
   }
-  agent_client::atomic_write_file(dir / "curves_mean.csv", csv.str());
-  agent_client::atomic_write_file(dir / "curves_mean.dat", dat.str());
+  gaitswarm::atomic_write_file(dir / "curves_mean.csv", csv.str());
+  gaitswarm::atomic_write_file(dir / "curves_mean.dat", dat.str());
   if (plotted.empty()) return plotted;
 
   std::string names;
@@ -194,7 +195,7 @@ std::vector<std::string> write_plot(const fs::path& dir, const CompareConfig& cf
      << "fill transparent solid 0.12 noborder linecolor i+1 notitle, \\\n"
      << "     for [i=0:" << plotted.size() - 1 << "] 'curves_mean.dat' index i using 1:2 with lines linewidth 2 "
      << "linecolor i+1 title word(names, i+1)\n";
-  agent_client::atomic_write_file(dir / "compare_fitness.gp", gp.str());
+  gaitswarm::atomic_write_file(dir / "compare_fitness.gp", gp.str());
   const std::string cmd = "cd '" + dir.string() + "' && gnuplot compare_fitness.gp > gnuplot.log 2>&1";
   if (std::system(cmd.c_str()) != 0)
     logger("compare")->warn("gnuplot failed (see {}); the data is in curves_mean.csv", (dir / "gnuplot.log").string());
@@ -235,7 +236,7 @@ void write_best(const fs::path& dir, const CompareConfig& cfg, const std::vector
               {"date", date},
               {"config", cfg.run_config_json(a, best->seed)}};
     if (json d = backend.describe(best->best.position); !d.is_null()) j["describe"] = std::move(d);
-    agent_client::atomic_write_file(dir / ("best_" + optim::to_string(a) + ".json"), j.dump(2) + "\n");
+    gaitswarm::atomic_write_file(dir / ("best_" + optim::to_string(a) + ".json"), j.dump(2) + "\n");
   }
 }
 
@@ -354,7 +355,7 @@ void write_tables(const fs::path& dir, const CompareConfig& cfg, const std::vect
       md << "\n";
     }
   }
-  agent_client::atomic_write_file(dir / "tables.md", md.str());
+  gaitswarm::atomic_write_file(dir / "tables.md", md.str());
 }
 
 void write_summary(const fs::path& dir, const CompareConfig& cfg, const std::vector<RunRecord>& runs, const TestResults* t,
@@ -395,19 +396,7 @@ void write_summary(const fs::path& dir, const CompareConfig& cfg, const std::vec
     }
     j["protocols"] = p;
   }
-  agent_client::atomic_write_file(dir / "summary.json", j.dump(2) + "\n");
-}
-
-fs::path resolve_path(const std::string& path) {
-  const fs::path p(path);
-  if (fs::exists(p) || p.is_absolute()) return p;
-  fs::path rel;
-  auto it = p.begin();
-  if (it != p.end() && *it == "configs") ++it;
-  for (; it != p.end(); ++it) rel /= *it;
-  const fs::path in_dir = walk_engine::find_config_dir() / rel;
-  if (fs::exists(in_dir)) return in_dir;
-  throw ConfigError(path + ": not found in the working directory nor in " + walk_engine::find_config_dir().string());
+  gaitswarm::atomic_write_file(dir / "summary.json", j.dump(2) + "\n");
 }
 
 // ---- the experiment -------------------------------------------------------------------------
@@ -415,7 +404,7 @@ fs::path resolve_path(const std::string& path) {
 /// --replot: the mean curves and the figure again from DIR/curves.csv and DIR/summary.json.
 int replot(const CompareConfig& cfg, const fs::path& dir) {
   const bool gait = cfg.is_gait();
-  const json summary = json::parse(agent_client::read_file(dir / "summary.json"));
+  const json summary = json::parse(gaitswarm::read_file(dir / "summary.json"));
   std::vector<RunRecord> runs;
   for (const auto& r : summary.at("runs")) {
     RunRecord rec;
@@ -465,7 +454,7 @@ int run_compare(const CompareArgs& a) {
     dir = a.out;
   }
   fs::create_directories(dir);
-  agent_client::atomic_write_file(dir / "config.json", cfg.raw.dump(2) + "\n");
+  gaitswarm::atomic_write_file(dir / "config.json", cfg.raw.dump(2) + "\n");
 
   g_compare_stop = false;
   auto old_int = std::signal(SIGINT, on_compare_signal);
@@ -478,7 +467,7 @@ int run_compare(const CompareArgs& a) {
     }
   } restore{old_int, old_term};
 
-  agent_client::TrainConfig tc;
+  problem::TrainConfig tc;
   tc.run = cfg.run_config(cfg.algorithms.front(), cfg.seeds.front());
   tc.raw = cfg.run_config_json(cfg.algorithms.front(), cfg.seeds.front());
   tc.simulator.physics = cfg.physics;
@@ -558,9 +547,9 @@ int run_compare(const CompareArgs& a) {
   std::optional<TestResults> tests;
   if (gait && cfg.protocol.trials > 0 && !g_compare_stop) {
     tests.emplace();
-    const auto table = walk_engine::load_parameter_table(resolve_path(cfg.objective.value("parameter_space", std::string())));
+    const auto table = walk_engine::load_parameter_table(fitness::resolve_config_path(cfg.objective.value("parameter_space", std::string())));
     const auto base = walk_engine::load_walk_parameter_file(
-        resolve_path(cfg.objective.value("base", std::string("configs/walk/default.json"))), walk_engine::WalkParameters{}, table);
+        fitness::resolve_config_path(cfg.objective.value("base", std::string("configs/walk/default.json"))), walk_engine::WalkParameters{}, table);
     fitness::ProtocolParams sp, tp;
     sp.protocol = fitness::Protocol::Straight;
     tp.protocol = fitness::Protocol::Turn;
@@ -591,7 +580,7 @@ int run_compare(const CompareArgs& a) {
     log->info("test protocols: {} walks x (straight {} m + turn at {} angles), {} trials each", tests->labels.size(),
               cfg.protocol.distance, cfg.protocol.angles_deg.size(), cfg.protocol.trials);
     const double t0 = progress.elapsed();
-    run_protocol_jobs(jobs, resolve_path(cfg.protocol.fitness).string(), cfg.physics, cfg.workers, g_compare_stop,
+    run_protocol_jobs(jobs, fitness::resolve_config_path(cfg.protocol.fitness).string(), cfg.physics, cfg.workers, g_compare_stop,
                       [&](int d, int total) {
                         const double el = progress.elapsed() - t0;
                         const double rate = el > 0 ? d / el : 0;

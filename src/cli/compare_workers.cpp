@@ -20,7 +20,7 @@ struct ParallelEvaluator::Worker {
   std::unique_ptr<agent_client::FitnessBackend> backend;
 };
 
-ParallelEvaluator::ParallelEvaluator(const agent_client::TrainConfig& config, int workers, double failed_cost,
+ParallelEvaluator::ParallelEvaluator(const problem::TrainConfig& config, int workers, double failed_cost,
                                      const std::atomic<bool>& stop)
     : config_(config), stop_(stop), failed_cost_(failed_cost) {
   // Benchmark functions are microseconds each: threads would cost more than they save.
@@ -70,7 +70,7 @@ std::vector<double> ParallelEvaluator::evaluate(std::span<const optim::Point> ba
     while (!stop_) {
       const std::size_t k = next++;
       if (k >= n) return;
-      const std::uint64_t seed = agent_client::derive_seed(run_seed_, static_cast<std::uint64_t>(evaluations_) + k);
+      const std::uint64_t seed = gaitswarm::derive_seed(run_seed_, static_cast<std::uint64_t>(evaluations_) + k);
       bool scored = false;
       for (int attempt = 0; attempt < 3 && !stop_ && !scored; ++attempt) {
         std::string why;

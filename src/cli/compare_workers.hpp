@@ -16,7 +16,7 @@
 
 #include "cli/own_simulator.hpp"
 #include "gaitswarm/agent_client/fitness_backend.hpp"
-#include "gaitswarm/agent_client/train_config.hpp"
+#include "gaitswarm/problem/train_config.hpp"
 #include "gaitswarm/fitness/episode.hpp"
 #include "gaitswarm/fitness/protocol.hpp"
 #include "gaitswarm/optim/optimizer.hpp"
@@ -35,7 +35,7 @@ class ParallelEvaluator final : public optim::Evaluator {
   /// Starts `workers` simulators (gait) and backends. An evaluation that fails (reset failed
   /// twice, or three times with a fresh simulator) is scored `failed_cost` (finite: CFO's masses
   /// need finite values) and counted. Throws ConfigError / runtime_error.
-  ParallelEvaluator(const agent_client::TrainConfig& config, int workers, double failed_cost,
+  ParallelEvaluator(const problem::TrainConfig& config, int workers, double failed_cost,
                     const std::atomic<bool>& stop);
   ~ParallelEvaluator() override;
 
@@ -58,7 +58,7 @@ class ParallelEvaluator final : public optim::Evaluator {
  private:
   struct Worker;
   void rebuild(Worker& w);
-  agent_client::TrainConfig config_;
+  problem::TrainConfig config_;
   const std::atomic<bool>& stop_;
   double failed_cost_;
   int failed_evaluations_ = 0;

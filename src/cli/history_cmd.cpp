@@ -8,8 +8,8 @@
 
 #include "cli/commands.hpp"
 #include "gaitswarm/agent_client/fitness_backend.hpp"
-#include "gaitswarm/agent_client/run_files.hpp"
-#include "gaitswarm/agent_client/train_config.hpp"
+#include "gaitswarm/common/run_files.hpp"
+#include "gaitswarm/problem/train_config.hpp"
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/common/log.hpp"
 #include "gaitswarm/master/history.hpp"
@@ -26,15 +26,15 @@ struct HistoryArgs {
 
 /// The run's config: --config, else the copy the master wrote into best.json, else
 /// RUN_DIR/config.json (a `gaitswarm train` run directory). Throws ConfigError.
-agent_client::TrainConfig run_config(const HistoryArgs& a) {
-  if (!a.config.empty()) return agent_client::load_train_config(a.config);
+problem::TrainConfig run_config(const HistoryArgs& a) {
+  if (!a.config.empty()) return problem::load_train_config(a.config);
   const fs::path dir(a.run_dir);
   if (fs::exists(dir / "best.json")) {
-    const auto best = nlohmann::json::parse(agent_client::read_file(dir / "best.json"), nullptr, false);
+    const auto best = nlohmann::json::parse(gaitswarm::read_file(dir / "best.json"), nullptr, false);
     if (best.is_object() && best.contains("config"))
-      return agent_client::parse_train_config(best.at("config"), (dir / "best.json").string() + ": config");
+      return problem::parse_train_config(best.at("config"), (dir / "best.json").string() + ": config");
   }
-  if (fs::exists(dir / "config.json")) return agent_client::load_train_config(dir / "config.json");
+  if (fs::exists(dir / "config.json")) return problem::load_train_config(dir / "config.json");
   throw ConfigError(a.run_dir + ": no best.json with a config and no config.json; give --config");
 }
 

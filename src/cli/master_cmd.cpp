@@ -29,11 +29,12 @@ void add_master(CLI::App& app, int& exit_code) {
                   "(port 0 = any, written to OUT/status.port)");
   sub->callback([a, &exit_code] {
     master::MasterOptions o;
-    o.config = agent_client::load_train_config(a->config);
+    o.config = problem::load_train_config(a->config);
     o.listen = listen_endpoint(a->listen, "--listen");
     o.out_dir = a->out;
     o.resume = a->resume;
     o.port_file = a->port_file;
+    o.problem = agent_client::describe_problem;
     if (!a->status.empty()) o.status_listen = listen_endpoint(a->status, "--status");
     try {
       std::shared_ptr<agent_client::FitnessBackend> backend = agent_client::make_backend(o.config);

@@ -3,6 +3,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/daemon_common.hpp"
+#include "gaitswarm/agent_client/fitness_backend.hpp"
 #include "gaitswarm/slave_swap/swap.hpp"
 
 namespace gaitswarm::cli {
@@ -36,6 +37,7 @@ void add_swap(CLI::App& app, int& exit_code) {
     o.resume = a->resume;
     o.port_file = a->port_file;
     o.retry_s = a->retry_s;
+    o.problem = agent_client::describe_problem;
     net::asio::io_context io;
     net::asio::signal_set signals(io, SIGINT, SIGTERM);
     bool finished = false;

@@ -25,11 +25,11 @@
 #include "cli/daemon_common.hpp"
 #include "cli/server_ready.hpp"
 #include "cli/validate.hpp"
-#include "agent_client/nao_backend.hpp"
 #include "gaitswarm/agent_client/agent.hpp"
 #include "gaitswarm/agent_client/fitness_backend.hpp"
-#include "gaitswarm/agent_client/run_files.hpp"
-#include "gaitswarm/agent_client/train_config.hpp"
+#include "gaitswarm/common/run_files.hpp"
+#include "gaitswarm/fitness/gait_files.hpp"
+#include "gaitswarm/problem/train_config.hpp"
 #include "gaitswarm/common/config.hpp"
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/common/log.hpp"
@@ -120,7 +120,7 @@ class Supervisor {
     const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
     while (Clock::now() < deadline) {
       try {
-        const auto j = nlohmann::json::parse(agent_client::read_file(file));
+        const auto j = nlohmann::json::parse(gaitswarm::read_file(file));
         return {j.at("agent_port").get<int>(), j.at("monitor_port").get<int>()};
       } catch (const std::exception&) {
         // not written yet, or partially
@@ -137,7 +137,7 @@ class Supervisor {
   void write_pids() {
     nlohmann::json j = nlohmann::json::object();
     for (const auto* p : all_) j[p->name] = {{"pid", p->pid}, {"restarts", p->restarts}, {"done", p->done}};
-    agent_client::atomic_write_file(dir_ / "processes.json", j.dump(2) + "\n");
+    gaitswarm::atomic_write_file(dir_ / "processes.json", j.dump(2) + "\n");
   }
 
   std::vector<Proc*> all_;
@@ -185,11 +185,11 @@ int run_train(const TrainArgs& a) {
     if (fs::exists(dir / "master.json")) throw gaitswarm::ConfigError(dir.string() + ": holds a run already; use --resume " + dir.string());
     // Validate the config and everything it names (a gait objective's parameter table, base
     // walk and fitness config) before anything is written: a config error leaves no run directory.
-    agent_client::make_backend(agent_client::load_train_config(a.config));
+    agent_client::make_backend(problem::load_train_config(a.config));
     fs::create_directories(dir);
     fs::copy_file(a.config, dir / "config.json", fs::copy_options::overwrite_existing);
   }
-  const auto config = agent_client::load_train_config(dir / "config.json");
+  const auto config = problem::load_train_config(dir / "config.json");
   if (resume) {
     if (const auto reason = master::finished_run(config, dir)) {
       // Nothing to evaluate: start no process, leave the results as they are.
@@ -204,7 +204,7 @@ int run_train(const TrainArgs& a) {
   } else if (std::getenv("GAITSWARM_TOKEN") == nullptr) {
     const fs::path tf = dir / "token";
     if (!fs::exists(tf)) {
-      agent_client::atomic_write_file(tf, net::to_hex(net::random_bytes(32)) + "\n");
+      gaitswarm::atomic_write_file(tf, net::to_hex(net::random_bytes(32)) + "\n");
       ::chmod(tf.c_str(), 0600);
     }
     token_args = {"--token-file", tf.string()};
@@ -254,7 +254,7 @@ int run_train(const TrainArgs& a) {
       const fs::path pf = dir / (sp.name + ".ports.json");
       fs::remove(pf);
       sp.args = {"sim", "--agent-port", "0", "--server-port", "0", "--port-file", pf.string(), "--training",
-                 "--physics", config.simulator.physics, "--seed", std::to_string(agent_client::derive_seed(config.run.seed, 7, i) % 1000000)};
+                 "--physics", config.simulator.physics, "--seed", std::to_string(gaitswarm::derive_seed(config.run.seed, 7, i) % 1000000)};
       sup.spawn(sp, false);
     }
     // External servers: each must take a NAO and be in the training profile before any daemon
@@ -386,7 +386,7 @@ int run_train(const TrainArgs& a) {
     if (Clock::now() - last_print >= std::chrono::seconds(live ? 1 : 5)) {
       last_print = Clock::now();
       try {
-        const auto p = nlohmann::json::parse(agent_client::read_file(dir / "progress.json"));
+        const auto p = nlohmann::json::parse(gaitswarm::read_file(dir / "progress.json"));
         const double evals = p.at("evaluations").get<double>();
         const double budget = p.at("max_evaluations").get<double>();
         if (!first_evals) first_evals = {evals, Clock::now()};
@@ -416,7 +416,7 @@ int run_train(const TrainArgs& a) {
   }
   const auto rows = master::write_history_csv(dir, names, config.run.objective.is_gait());
   try {
-    const auto best = nlohmann::json::parse(agent_client::read_file(dir / "best.json"));
+    const auto best = nlohmann::json::parse(gaitswarm::read_file(dir / "best.json"));
     log->info("finished ({}): best cost {} after {} evaluations; {} history rows; results in {}",
               best.value("stop_reason", nlohmann::json("?")).dump(), best.at("cost").dump(),
               best.at("evaluations").dump(), rows, dir.string());
@@ -433,7 +433,7 @@ int run_train(const TrainArgs& a) {
 /// crash left off. Writes DIR/layered.json with every stage's result.
 bool is_layered(const fs::path& config) {
   try {
-    const auto j = nlohmann::json::parse(agent_client::read_file(config));
+    const auto j = nlohmann::json::parse(gaitswarm::read_file(config));
     return j.is_object() && j.contains("layered");
   } catch (const std::exception&) {
     return false;  // the normal path reports the error
@@ -445,7 +445,7 @@ int run_layered(const TrainArgs& a) {
   const bool resume = !a.resume.empty();
   const fs::path dir = resume ? fs::path(a.resume) : (a.out.empty() ? fs::path("runs") / fs::path(a.config).stem() : fs::path(a.out));
   const fs::path src = resume ? dir / "layered_config.json" : fs::path(a.config);
-  const auto j = nlohmann::json::parse(agent_client::read_file(src), nullptr, false);
+  const auto j = nlohmann::json::parse(gaitswarm::read_file(src), nullptr, false);
   if (j.is_discarded() || !j.is_object()) throw gaitswarm::ConfigError(src.string() + ": not a JSON object");
   for (const auto& [k, v] : j.items())
     if (k != "layered") throw gaitswarm::ConfigError(src.string() + ": key \"" + k + "\": unknown (a layered config has only \"layered\")");
@@ -470,14 +470,14 @@ int run_layered(const TrainArgs& a) {
     const std::string name = st.at("name").get<std::string>();
     if (name.empty() || name.find('/') != std::string::npos || name.find("..") != std::string::npos)
       throw gaitswarm::ConfigError(where + ": bad stage name \"" + name + "\"");
-    auto cfg = ConfigReader::from_file(agent_client::resolve_config_path(st.at("config").get<std::string>())).json();
+    auto cfg = ConfigReader::from_file(fitness::resolve_config_path(st.at("config").get<std::string>())).json();
     if (st.contains("base")) {
       if (st.at("base") != "previous" || i == 0) throw gaitswarm::ConfigError(where + ": \"base\" can only be \"previous\", from the second stage on");
       if (!cfg.contains("objective") || cfg.at("objective").value("function", "") != "gait")
         throw gaitswarm::ConfigError(where + ": \"base\": \"previous\" needs a gait objective");
       cfg["objective"]["base"] = fs::absolute(result_of(plan.back())).string();
     }
-    const auto parsed = agent_client::parse_train_config(cfg, where);  // validate every stage before training any
+    const auto parsed = problem::parse_train_config(cfg, where);  // validate every stage before training any
     std::optional<ValidateOptions> validate;
     if (st.contains("validate")) {
       if (!cfg.contains("objective") || cfg.at("objective").value("function", "") != "gait")
@@ -495,7 +495,7 @@ int run_layered(const TrainArgs& a) {
     plan.push_back({name, std::move(cfg), validate});
   }
   fs::create_directories(dir);
-  if (!resume) agent_client::atomic_write_file(dir / "layered_config.json", j.dump(2) + "\n");
+  if (!resume) gaitswarm::atomic_write_file(dir / "layered_config.json", j.dump(2) + "\n");
   nlohmann::json summary = {{"stages", nlohmann::json::array()}};
   for (const auto& stage : plan) {
     const std::string& name = stage.name;
@@ -503,7 +503,7 @@ int run_layered(const TrainArgs& a) {
     const fs::path sdir = dir / name;
     nlohmann::json best;
     try {
-      best = nlohmann::json::parse(agent_client::read_file(sdir / "best.json"));
+      best = nlohmann::json::parse(gaitswarm::read_file(sdir / "best.json"));
     } catch (const std::exception&) {
     }
     const bool finished = best.is_object() && best.contains("stop_reason") && !best.at("stop_reason").is_null();
@@ -516,7 +516,7 @@ int run_layered(const TrainArgs& a) {
       } else {
         fs::create_directories(dir);
         const fs::path cf = dir / (name + ".json");
-        agent_client::atomic_write_file(cf, cfg.dump(2) + "\n");
+        gaitswarm::atomic_write_file(cf, cfg.dump(2) + "\n");
         sa.config = cf.string();
         sa.out = sdir.string();
       }
@@ -529,7 +529,7 @@ int run_layered(const TrainArgs& a) {
         log->error("stage {} did not finish (exit {}); `gaitswarm train --resume {}` continues", name, rc, dir.string());
         return rc;
       }
-      best = nlohmann::json::parse(agent_client::read_file(sdir / "best.json"));
+      best = nlohmann::json::parse(gaitswarm::read_file(sdir / "best.json"));
     } else {
       log->info("layered learning: stage {} finished already (fitness {})", name, best.at("fitness").dump());
     }
@@ -542,7 +542,7 @@ int run_layered(const TrainArgs& a) {
       } else {
         log->info("layered learning: stage {} validated already ({})", name, vfile.string());
       }
-      const auto v = nlohmann::json::parse(agent_client::read_file(vfile));
+      const auto v = nlohmann::json::parse(gaitswarm::read_file(vfile));
       const auto& val = v.at("validation");
       const auto& row = val.at("candidates").at(val.value("chosen_index", val.at("chosen_rank").get<int>()));
       entry["validated"] = vfile.string();
@@ -553,7 +553,7 @@ int run_layered(const TrainArgs& a) {
     }
     summary["stages"].push_back(entry);
   }
-  agent_client::atomic_write_file(dir / "layered.json", summary.dump(2) + "\n");
+  gaitswarm::atomic_write_file(dir / "layered.json", summary.dump(2) + "\n");
   log->info("layered learning finished: {}", (dir / "layered.json").string());
   return 0;
 }

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "cli/compare_workers.hpp"
-#include "gaitswarm/agent_client/run_files.hpp"
+#include "gaitswarm/common/run_files.hpp"
 #include "gaitswarm/common/config.hpp"
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/common/log.hpp"
@@ -108,7 +108,7 @@ std::vector<Candidate> top_candidates(const fs::path& history, int n) {
 
 fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
   auto log = logger("train");
-  const auto best = nlohmann::json::parse(agent_client::read_file(stage_dir / "best.json"));
+  const auto best = nlohmann::json::parse(gaitswarm::read_file(stage_dir / "best.json"));
   std::vector<Candidate> cands = top_candidates(stage_dir / "history.csv", o.candidates);
   if (cands.empty()) throw std::runtime_error(stage_dir.string() + "/history.csv: no evaluated candidate");
 
@@ -231,7 +231,7 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
                        {"chosen_base", chosen->is_base},
                        {"candidates", table_json}};
   const fs::path file = stage_dir / "validated.json";
-  agent_client::atomic_write_file(file, out.dump(2) + "\n");
+  gaitswarm::atomic_write_file(file, out.dump(2) + "\n");
   if (chosen->is_base)
     log->info("validation: no turning candidate beats the straight set: kept it for turning too ({} falls in {} trials, "
               "{:.3f} m/s): {}", chosen->falls, chosen->records.size(), chosen->speed, file.string());

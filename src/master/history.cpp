@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "gaitswarm/agent_client/run_files.hpp"
+#include "gaitswarm/common/run_files.hpp"
 
 namespace gaitswarm::master {
 
@@ -18,7 +18,7 @@ std::size_t write_history_csv(const std::filesystem::path& run_dir, const std::v
   const std::regex journal_name(R"(evaluations_g[0-9]+\.jsonl)");
   for (const auto& entry : std::filesystem::directory_iterator(run_dir)) {
     if (!std::regex_match(entry.path().filename().string(), journal_name)) continue;
-    for (auto& line : agent_client::Journal::read(entry.path()))
+    for (auto& line : gaitswarm::Journal::read(entry.path()))
       if (line.value("evaluated", false)) rows.push_back(std::move(line));
   }
   std::stable_sort(rows.begin(), rows.end(),
@@ -48,7 +48,7 @@ std::size_t write_history_csv(const std::filesystem::path& run_dir, const std::v
     }
     out << '\n';
   }
-  agent_client::atomic_write_file(run_dir / "history.csv", out.str());
+  gaitswarm::atomic_write_file(run_dir / "history.csv", out.str());
   return rows.size();
 }
 

@@ -3,7 +3,6 @@
 #include <ctime>
 #include <numeric>
 
-#include "gaitswarm/agent_client/fitness_backend.hpp"
 #include "gaitswarm/common/log.hpp"
 #include "gaitswarm/pso/pools.hpp"
 
@@ -28,7 +27,7 @@ std::string utc_stamp(const char* fmt) {
 }
 }  // namespace
 
-std::optional<std::string> stop_reason(const agent_client::TrainConfig& config, std::uint64_t evaluations,
+std::optional<std::string> stop_reason(const problem::TrainConfig& config, std::uint64_t evaluations,
                                        double best_cost, double elapsed_s) {
   const auto& d = config.distributed;
   if (evaluations >= static_cast<std::uint64_t>(config.run.max_evaluations)) return "evaluation budget";
@@ -37,10 +36,10 @@ std::optional<std::string> stop_reason(const agent_client::TrainConfig& config, 
   return std::nullopt;
 }
 
-std::optional<std::string> finished_run(const agent_client::TrainConfig& config, const std::filesystem::path& out_dir) {
+std::optional<std::string> finished_run(const problem::TrainConfig& config, const std::filesystem::path& out_dir) {
   const auto file = out_dir / "master.json";
   if (!std::filesystem::exists(file)) return std::nullopt;
-  const json j = json::parse(agent_client::read_file(file));
+  const json j = json::parse(gaitswarm::read_file(file));
   const auto evals = j.at("group_evals").get<std::vector<std::uint64_t>>();
   pso::PbestEntry best;
   pso::from_json(j.at("best"), best);
@@ -56,7 +55,9 @@ Master::Master(asio::io_context& io, MasterOptions options, net::Token token)
   group_evals_.assign(g, 0);
   group_lbest_cost_.assign(g, pso::kUnevaluated);
   run_id_ = "run-" + utc_stamp("%Y%m%dT%H%M%SZ") + "-" + net::to_hex(net::random_bytes(3));
-  box_ = agent_client::search_box(opt_.config);
+  if (opt_.problem) {
+    if (auto d = opt_.problem(opt_.config)) box_ = d->box;
+  }
 }
 
 Master::~Master() { *alive_ = false; }
@@ -72,10 +73,10 @@ void Master::start(std::function<void(int)> on_finished) {
   started_at_ = Clock::now();
   const auto finished_before = started_ ? stop_reason() : std::nullopt;  // started_: resumed
   evaluations_at_start_ = evaluations();
-  exchange_log_ = std::make_unique<agent_client::Journal>(opt_.out_dir / "exchanges.jsonl");
+  exchange_log_ = std::make_unique<gaitswarm::Journal>(opt_.out_dir / "exchanges.jsonl");
   if (opt_.status_listen) {
     status_ = std::make_unique<StatusServer>(io_.get_executor(), *opt_.status_listen, [this] { return status(); });
-    agent_client::atomic_write_file(opt_.out_dir / "status.port", std::to_string(status_->port()) + "\n");
+    gaitswarm::atomic_write_file(opt_.out_dir / "status.port", std::to_string(status_->port()) + "\n");
     log()->info("status page at http://{}:{}/ (JSON at /status.json)", opt_.status_listen->address().to_string(),
                 status_->port());
   }
@@ -107,7 +108,7 @@ void Master::start(std::function<void(int)> on_finished) {
                  });
         pending_.push_back(s);
       });
-  if (!opt_.port_file.empty()) agent_client::atomic_write_file(opt_.port_file, std::to_string(port()) + "\n");
+  if (!opt_.port_file.empty()) gaitswarm::atomic_write_file(opt_.port_file, std::to_string(port()) + "\n");
   if (finished_before) {
     // A resume of a run that had stopped on its budget (target, wall time): nothing to do, and
     // the results stay as they are (no exchange, best.json not rewritten).
@@ -164,7 +165,7 @@ void Master::send_params(const std::shared_ptr<net::Session>& s, int group) {
   p.config = opt_.config.raw;
   p.group = group;
   p.particle = -1;
-  p.seed = agent_client::derive_seed(opt_.config.run.seed, static_cast<std::uint64_t>(group));
+  p.seed = gaitswarm::derive_seed(opt_.config.run.seed, static_cast<std::uint64_t>(group));
   s->send(p);
 }
 
@@ -293,12 +294,12 @@ void Master::checkpoint() {
             {"gbests", gbests_},     {"group_evals", group_evals_}, {"best", best},
             {"best_exchange", best_exchange_}, {"elapsed_s", elapsed_s()},
             {"stopped", stopping_ ? json(*stopping_) : json(nullptr)}};
-  agent_client::atomic_write_file(opt_.out_dir / "master.json", j.dump());
+  gaitswarm::atomic_write_file(opt_.out_dir / "master.json", j.dump());
 }
 
 void Master::load_checkpoint() {
   const auto file = opt_.out_dir / "master.json";
-  const json j = json::parse(agent_client::read_file(file));
+  const json j = json::parse(gaitswarm::read_file(file));
   run_id_ = j.at("run_id").get<std::string>();
   exchange_ = j.at("exchange").get<std::uint64_t>();
   std::string detail;
@@ -317,7 +318,7 @@ void Master::load_checkpoint() {
   // The status curve from the exchange log (best so far at each logged exchange).
   double best_so_far = pso::kUnevaluated;
   if (std::filesystem::exists(opt_.out_dir / "exchanges.jsonl")) {
-    for (const auto& line : agent_client::Journal::read(opt_.out_dir / "exchanges.jsonl")) {
+    for (const auto& line : gaitswarm::Journal::read(opt_.out_dir / "exchanges.jsonl")) {
       if (!line.contains("evaluations") || !line.contains("gbest_cost") || !line["gbest_cost"].is_number()) continue;
       best_so_far = std::min(best_so_far, line["gbest_cost"].get<double>());
       curve_.emplace_back(line["evaluations"].get<std::uint64_t>(), best_so_far);
@@ -335,7 +336,7 @@ void Master::write_results() {
     params[name] = best_.position[d];
   }
   json seeds = {{"run", run.seed}, {"groups", json::array()}};
-  for (std::size_t g = 0; g < swaps_.size(); ++g) seeds["groups"].push_back(agent_client::derive_seed(run.seed, g));
+  for (std::size_t g = 0; g < swaps_.size(); ++g) seeds["groups"].push_back(gaitswarm::derive_seed(run.seed, g));
   const bool valid = best_.valid();
   json best = {{"run_id", run_id_},
                {"algorithm", optim::to_string(run.algorithm)},
@@ -360,7 +361,7 @@ void Master::write_results() {
       log()->warn("best.json: cannot describe the best position: {}", e.what());
     }
   }
-  agent_client::atomic_write_file(opt_.out_dir / "best.json", best.dump(2) + "\n");
+  gaitswarm::atomic_write_file(opt_.out_dir / "best.json", best.dump(2) + "\n");
   json progress = {{"run_id", run_id_},
                    {"evaluations", evaluations()},
                    {"max_evaluations", run.max_evaluations},
@@ -369,7 +370,7 @@ void Master::write_results() {
                    {"elapsed_s", elapsed_s()},
                    {"finished", stopping_.has_value()},
                    {"stop_reason", stopping_ ? json(*stopping_) : json(nullptr)}};
-  agent_client::atomic_write_file(opt_.out_dir / "progress.json", progress.dump() + "\n");
+  gaitswarm::atomic_write_file(opt_.out_dir / "progress.json", progress.dump() + "\n");
 }
 
 }  // namespace gaitswarm::master

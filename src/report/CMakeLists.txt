@@ -2,6 +2,6 @@
 # Reads the run files itself (tolerant of unfinished runs), so it needs no daemon area.
 gaitswarm_library(report
   SOURCES csv.cpp html.cpp telemetry.cpp run_data.cpp plots.cpp report.cpp
-  DEPS gaitswarm::common nlohmann_json::nlohmann_json)
+  DEPS gaitswarm::pso gaitswarm::common nlohmann_json::nlohmann_json)
 # Lets the CLI tell whether this area is linked (see src/cli/report_cmd.cpp).
 target_compile_definitions(gaitswarm_report PUBLIC GAITSWARM_HAVE_REPORT=1)

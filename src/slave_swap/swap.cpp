@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 
-#include "gaitswarm/agent_client/fitness_backend.hpp"
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/common/log.hpp"
 #include "gaitswarm/common/rng.hpp"
@@ -150,7 +149,7 @@ std::error_code SwapDaemon::on_master_message(const net::Envelope& e) {
                    opt_.group, g.exchange);
       return net::Errc::bad_field;
     }
-    Rng rng(agent_client::derive_seed(seed_, 0xE7C4A1, g.exchange));
+    Rng rng(gaitswarm::derive_seed(seed_, 0xE7C4A1, g.exchange));
     const std::size_t slot = lp_->insert_gbest(from_wire(g.best), rng);
     log()->debug("group {}: exchange {}: gbest {} into slot {}", opt_.group, g.exchange, g.best.cost, slot);
     pending_lbest_.reset();
@@ -171,13 +170,13 @@ std::error_code SwapDaemon::on_master_message(const net::Envelope& e) {
 
 void SwapDaemon::configure(const net::Params& p) {
   try {
-    config_ = agent_client::parse_train_config(p.config, "params.config");
+    config_ = problem::parse_train_config(p.config, "params.config");
   } catch (const ConfigError& e) {
     log()->error("group {}: unusable run parameters: {}", opt_.group, e.what());
     return finish(1);
   }
   params_config_ = p.config;
-  box_ = agent_client::search_box(*config_);
+  box_ = problem_box(*config_);
   seed_ = p.seed;
   const auto k = static_cast<std::size_t>(config_->agents_per_group());
   lp_.emplace(k);
@@ -191,7 +190,7 @@ void SwapDaemon::configure(const net::Params& p) {
   iteration_started_ = Clock::now();
   iteration_ = 0;
   phase_ = Phase::evaluating;
-  journal_ = std::make_unique<agent_client::Journal>(journal_file_);
+  journal_ = std::make_unique<gaitswarm::Journal>(journal_file_);
   checkpoint();
   log()->info("group {}: configured ({} agents, exchange every {} iterations)", opt_.group, k,
               config_->exchange_period());
@@ -227,7 +226,7 @@ void SwapDaemon::listen(const std::string& run_id) {
                  });
         waiting_.push_back(s);  // keeps it alive until it is given a slot
       });
-  if (!opt_.port_file.empty()) agent_client::atomic_write_file(opt_.port_file, std::to_string(agent_port()) + "\n");
+  if (!opt_.port_file.empty()) gaitswarm::atomic_write_file(opt_.port_file, std::to_string(agent_port()) + "\n");
   log()->info("group {}: agents connect to port {}", opt_.group, agent_port());
 }
 
@@ -246,7 +245,7 @@ net::Params SwapDaemon::params_for(std::size_t slot) const {
   p.config = params_config_;
   p.group = opt_.group;
   p.particle = static_cast<int>(slot);
-  p.seed = agent_client::derive_seed(seed_, slot);
+  p.seed = gaitswarm::derive_seed(seed_, slot);
   p.state = states_[slot];
   return p;
 }
@@ -407,16 +406,16 @@ void SwapDaemon::checkpoint() {
             {"evaluations", evaluations_},
             {"config", params_config_},
             {"seed", seed_}};
-  agent_client::atomic_write_file(checkpoint_file_, j.dump());
+  gaitswarm::atomic_write_file(checkpoint_file_, j.dump());
 }
 
 void SwapDaemon::load_checkpoint() {
-  const json j = json::parse(agent_client::read_file(checkpoint_file_));
+  const json j = json::parse(gaitswarm::read_file(checkpoint_file_));
   if (j.at("group").get<int>() != opt_.group) throw std::runtime_error(checkpoint_file_.string() + ": another group");
   run_id_ = j.at("run_id").get<std::string>();
   params_config_ = j.at("config");
-  config_ = agent_client::parse_train_config(params_config_, checkpoint_file_.string());
-  box_ = agent_client::search_box(*config_);
+  config_ = problem::parse_train_config(params_config_, checkpoint_file_.string());
+  box_ = problem_box(*config_);
   seed_ = j.at("seed").get<std::uint64_t>();
   lp_ = pso::local_pool_from_json(j.at("lp"));
   states_ = j.at("states").get<std::vector<json>>();
@@ -452,7 +451,7 @@ void SwapDaemon::load_checkpoint() {
   // Reports journaled after the checkpoint belong to the iteration in progress: re-apply the
   // ones the checkpoint does not hold yet (each evaluation is counted exactly once).
   std::size_t replayed = 0;
-  for (const auto& line : agent_client::Journal::read(journal_file_)) {
+  for (const auto& line : gaitswarm::Journal::read(journal_file_)) {
     if (phase_ != Phase::evaluating) break;
     const auto it = line.at("iteration").get<std::uint64_t>();
     const auto slot = line.at("particle").get<std::size_t>();
@@ -460,7 +459,7 @@ void SwapDaemon::load_checkpoint() {
     apply_report(slot, line, false);
     ++replayed;
   }
-  journal_ = std::make_unique<agent_client::Journal>(journal_file_);
+  journal_ = std::make_unique<gaitswarm::Journal>(journal_file_);
   log()->info("group {}: resumed run {} at iteration {} ({} evaluations, {} reports of this iteration in the "
               "checkpoint, {} replayed from the journal)",
               opt_.group, run_id_, iteration_, evaluations_, in_checkpoint, replayed);
@@ -476,6 +475,12 @@ void SwapDaemon::schedule_straggler_check() {
     check_stragglers();
     schedule_straggler_check();
   });
+}
+
+std::optional<pso::SearchBox> SwapDaemon::problem_box(const problem::TrainConfig& config) const {
+  if (!opt_.problem) return std::nullopt;
+  if (auto d = opt_.problem(config)) return d->box;
+  return std::nullopt;
 }
 
 std::size_t SwapDaemon::dimension() const {
@@ -523,7 +528,7 @@ void SwapDaemon::check_stragglers() {
     net::Takeover t;
     t.iteration = iteration_;
     t.particle = static_cast<int>(i);
-    t.seed = agent_client::derive_seed(seed_, i);
+    t.seed = gaitswarm::derive_seed(seed_, i);
     t.state = states_[i];
     if (iteration_ > 0) t.pool = last_pool_->members;
     agents_[*j]->send(t);

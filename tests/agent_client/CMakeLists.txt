@@ -1,3 +1,3 @@
 gaitswarm_test(gaitswarm_agent_client_tests
-  SOURCES nao_backend_test.cpp train_config_test.cpp
+  SOURCES nao_backend_test.cpp
   DEPS gaitswarm::agent_client)

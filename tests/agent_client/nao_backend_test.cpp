@@ -17,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TrainConfig gait_config(double spread) {
+problem::TrainConfig gait_config(double spread) {
   const nlohmann::json j = {{"algorithm", "pclpso"},
                             {"objective",
                              {{"function", "gait"},
@@ -27,7 +27,7 @@ TrainConfig gait_config(double spread) {
                               {"init_spread", spread}}},
                             {"max_evaluations", 20},
                             {"swarm", {{"groups", 1}, {"agents_per_group", 2}}}};
-  return parse_train_config(j, "test");
+  return problem::parse_train_config(j, "test");
 }
 
 class NaoBackend : public ::testing::Test {
@@ -77,7 +77,7 @@ TEST_F(NaoBackend, DescribeGivesUnitsAndRobotType) {
 }
 
 TEST_F(NaoBackend, DescribeRecordsTheSwitchOfALayeredStage) {
-  TrainConfig c = gait_config(0.1);
+  problem::TrainConfig c = gait_config(0.1);
   c.run.objective.switch_from_base = true;
   c.run.objective.switch_turn_rate = 0.4;
   c.run.objective.switch_blend_s = 0.3;
@@ -87,17 +87,6 @@ TEST_F(NaoBackend, DescribeRecordsTheSwitchOfALayeredStage) {
   EXPECT_DOUBLE_EQ(d.at("switch").at("turn_rate").get<double>(), 0.4);
   EXPECT_DOUBLE_EQ(d.at("switch").at("blend_s").get<double>(), 0.3);
   EXPECT_EQ(d.at("base"), "configs/walk/default.json");  // the straight set
-}
-
-TEST_F(NaoBackend, ConfigPathsResolveInTheConfigDirectory) {
-  // from another working directory, "configs/..." is found in GAITSWARM_CONFIG_DIR
-  const fs::path cwd = fs::current_path();
-  fs::current_path(fs::temp_directory_path());
-  EXPECT_TRUE(fs::exists(resolve_config_path("configs/walk/default.json")));
-  EXPECT_TRUE(fs::exists(resolve_config_path("walk/parameters.json")));
-  EXPECT_THROW(resolve_config_path("configs/walk/no-such-file.json"), ConfigError);
-  EXPECT_THROW(resolve_config_path("/no/such/file.json"), ConfigError);
-  fs::current_path(cwd);
 }
 
 TEST_F(NaoBackend, MissingFileIsAConfigError) {

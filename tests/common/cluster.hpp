@@ -57,7 +57,7 @@ inline nlohmann::json sphere_config(int groups, int agents, int period, int budg
 class Cluster {
  public:
   explicit Cluster(const nlohmann::json& config)
-      : config_(agent_client::parse_train_config(config, "test config")), work_(net::asio::make_work_guard(io_)) {
+      : config_(problem::parse_train_config(config, "test config")), work_(net::asio::make_work_guard(io_)) {
     std::random_device rd;
     dir_ = fs::temp_directory_path() / ("gaitswarm_cluster_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
     fs::create_directories(dir_);
@@ -133,7 +133,7 @@ class Cluster {
 
   /// `make_backend`: the agent's fitness backend (fault injection), default the config's.
   void start_agent(int group,
-                   std::function<std::unique_ptr<agent_client::FitnessBackend>(const agent_client::TrainConfig&)>
+                   std::function<std::unique_ptr<agent_client::FitnessBackend>(const problem::TrainConfig&)>
                        make_backend = {}) {
     const std::uint16_t port = agent_port(group);
     on_io([this, port, make_backend] {
@@ -185,7 +185,7 @@ class Cluster {
   std::uint64_t swap_iteration(int group) { return on_io([&] { return swaps_.at(group)->iteration(); }); }
   pso::PbestEntry best() { return on_io([this] { return master_->best(); }); }
   std::string run_id() { return on_io([this] { return master_->run_id(); }); }
-  const agent_client::TrainConfig& config() const { return config_; }
+  const problem::TrainConfig& config() const { return config_; }
   const fs::path& run_dir() const { return dir_; }
   fs::path master_dir() const { return dir_ / "master"; }
 
@@ -224,11 +224,11 @@ class Cluster {
     ASSERT_TRUE(b.valid());
     EXPECT_TRUE(std::isfinite(b.cost));
     EXPECT_TRUE(costs.count(b.cost)) << b.cost;
-    EXPECT_TRUE(agent_client::search_box(config_)->contains(b.position));
+    EXPECT_TRUE(agent_client::describe_problem(config_)->box.contains(b.position));
   }
 
  private:
-  agent_client::TrainConfig config_;
+  problem::TrainConfig config_;
   net::asio::io_context io_;
   net::asio::executor_work_guard<net::asio::io_context::executor_type> work_;
   std::thread thread_;

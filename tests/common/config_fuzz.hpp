@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "cli/compare_config.hpp"
-#include "gaitswarm/agent_client/train_config.hpp"
+#include "gaitswarm/problem/train_config.hpp"
 #include "gaitswarm/common/config.hpp"
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/fitness/config.hpp"
@@ -41,7 +41,7 @@ inline bool load_config_text(ConfigKind kind, std::string_view text) {
   try {
     ConfigReader r = ConfigReader::from_string(text, "fuzz.json");
     switch (kind) {
-      case ConfigKind::train: agent_client::parse_train_config(r.json(), "fuzz.json"); break;
+      case ConfigKind::train: problem::parse_train_config(r.json(), "fuzz.json"); break;
       case ConfigKind::fitness: fitness::read_fitness_config(r); break;
       case ConfigKind::walk: walk_engine::read_walk_parameters(r, fuzz_table()); break;
       case ConfigKind::compare: cli::parse_compare_config(r.json(), "fuzz.json"); break;

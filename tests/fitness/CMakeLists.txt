@@ -3,7 +3,7 @@ gaitswarm_test(gaitswarm_fitness_tests
   DEPS gaitswarm::fitness nlohmann_json::nlohmann_json)
 if(TARGET gaitswarm::walk_engine)
   gaitswarm_test(gaitswarm_fitness_episode_tests
-    SOURCES steering_test.cpp protocol_test.cpp
+    SOURCES steering_test.cpp protocol_test.cpp gait_files_test.cpp
     DEPS gaitswarm::fitness nlohmann_json::nlohmann_json)
   gaitswarm_test(gaitswarm_fitness_integration_tests
     SOURCES episode_integration_test.cpp

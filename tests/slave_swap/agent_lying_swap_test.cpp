@@ -206,7 +206,7 @@ TEST(AgentLyingSwap, RefusesBadPoolsAndStatesAndKeepsWorkingForAnHonestSwap) {
   EXPECT_EQ(r->particle, 1);
   EXPECT_EQ(r->position.size(), 4U);
   EXPECT_TRUE(std::isfinite(r->cost));
-  EXPECT_TRUE(agent_client::search_box(agent_client::parse_train_config(config, "config"))->contains(
+  EXPECT_TRUE(agent_client::describe_problem(problem::parse_train_config(config, "config"))->box.contains(
       r->state.get<pso::Particle>().pbest));
 }
 

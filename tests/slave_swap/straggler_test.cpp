@@ -2,7 +2,7 @@
 // and the `takeover` message (the behaviour is in tests/integration/fault_test.cpp).
 #include <gtest/gtest.h>
 
-#include "gaitswarm/agent_client/train_config.hpp"
+#include "gaitswarm/problem/train_config.hpp"
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/net/message.hpp"
 
@@ -14,14 +14,14 @@ nlohmann::json base() {
 }
 
 TEST(StragglerDeadline, DefaultIsAutomaticAndBoundsAreChecked) {
-  EXPECT_EQ(agent_client::parse_train_config(base(), "t").distributed.straggler_deadline_s, 0.0);
+  EXPECT_EQ(problem::parse_train_config(base(), "t").distributed.straggler_deadline_s, 0.0);
   auto j = base();
   j["distributed"] = {{"straggler_deadline_s", 2.5}};
-  EXPECT_EQ(agent_client::parse_train_config(j, "t").distributed.straggler_deadline_s, 2.5);
+  EXPECT_EQ(problem::parse_train_config(j, "t").distributed.straggler_deadline_s, 2.5);
   for (double bad : {-1.0, 86401.0}) {
     j["distributed"] = {{"straggler_deadline_s", bad}};
     try {
-      agent_client::parse_train_config(j, "cfg.json");
+      problem::parse_train_config(j, "cfg.json");
       ADD_FAILURE() << bad << " accepted";
     } catch (const ConfigError& e) {
       EXPECT_NE(std::string(e.what()).find("straggler_deadline_s"), std::string::npos) << e.what();

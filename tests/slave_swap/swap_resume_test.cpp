@@ -84,7 +84,7 @@ TEST(SwapUnevaluatedReport, FirstEvaluationGivenUpIsJournaledNotEvaluatedAndTheS
   c.start_swap(0);
   c.start_agent(0);
   // Fails all 5 attempts of its first evaluation (iteration 0), then works.
-  c.start_agent(0, [](const agent_client::TrainConfig& config) {
+  c.start_agent(0, [](const problem::TrainConfig& config) {
     return std::make_unique<FailingBackend>(agent_client::make_backend(config), 5);
   });
   ASSERT_TRUE(c.wait_finished(90s)) << "the slot whose first evaluation was given up never reported";

@@ -20,7 +20,7 @@
 #include <string>
 
 #include "gaitswarm/agent_client/fitness_backend.hpp"
-#include "gaitswarm/agent_client/train_config.hpp"
+#include "gaitswarm/problem/train_config.hpp"
 #include "gaitswarm/net/session.hpp"
 #include "gaitswarm/pso/particle.hpp"
 
@@ -41,7 +41,7 @@ struct AgentOptions {
   double slowdown = 1.0;
   /// Fault injection (in-process tests): builds the fitness backend instead of make_backend(),
   /// e.g. one whose evaluations fail. Empty = make_backend(config, sim).
-  std::function<std::unique_ptr<FitnessBackend>(const TrainConfig&)> make_backend;
+  std::function<std::unique_ptr<FitnessBackend>(const problem::TrainConfig&)> make_backend;
 };
 
 class Agent {
@@ -93,7 +93,7 @@ class Agent {
   std::chrono::steady_clock::time_point retry_deadline_;
   std::chrono::milliseconds backoff_{50};
   std::shared_ptr<net::Session> session_;
-  std::optional<TrainConfig> config_;
+  std::optional<problem::TrainConfig> config_;
   std::unique_ptr<FitnessBackend> backend_;
   std::optional<pso::Particle> particle_;
   int group_ = -1;

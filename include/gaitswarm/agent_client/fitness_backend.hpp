@@ -14,7 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "gaitswarm/agent_client/train_config.hpp"
+#include "gaitswarm/problem/problem.hpp"
+#include "gaitswarm/problem/train_config.hpp"
 #include "gaitswarm/pso/types.hpp"
 
 namespace gaitswarm::agent_client {
@@ -53,11 +54,13 @@ struct SimulatorEndpoint {
 };
 
 /// The backend the config names. Throws ConfigError for an unavailable backend.
-std::unique_ptr<FitnessBackend> make_backend(const TrainConfig& config,
+std::unique_ptr<FitnessBackend> make_backend(const problem::TrainConfig& config,
                                              const SimulatorEndpoint& sim = {});
 
-/// The search box of the config's objective (what the daemons check incoming positions
-/// against); std::nullopt when the backend is not available on this host. Never throws.
-std::optional<pso::SearchBox> search_box(const TrainConfig& config) noexcept;
+/// The description of the config's objective (box, init box, names, start point) without a
+/// backend: benchmark functions by problem::describe_benchmark, the gait by its parameter table
+/// and base walk. std::nullopt when it cannot be read on this host. Never throws. This is the
+/// problem::Describer that the CLI hands to the master and swap daemons.
+std::optional<problem::Description> describe_problem(const problem::TrainConfig& config) noexcept;
 
 }  // namespace gaitswarm::agent_client

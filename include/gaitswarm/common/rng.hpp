@@ -45,4 +45,16 @@ class Rng {
   std::mt19937_64 engine_;
 };
 
+/// A seed derived from `base` and up to two indices (SplitMix64 mixing): independent streams for
+/// groups, particles and iterations that do not depend on process restarts.
+constexpr std::uint64_t derive_seed(std::uint64_t base, std::uint64_t a, std::uint64_t b = 0) {
+  auto mix = [](std::uint64_t z) {
+    z += 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  };
+  return mix(mix(mix(base) ^ (a + 0x632be59bd9b4e019ULL)) ^ (b + 0x8cb92ba72f3d8dd7ULL));
+}
+
 }  // namespace gaitswarm

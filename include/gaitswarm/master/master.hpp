@@ -18,8 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "gaitswarm/agent_client/run_files.hpp"
-#include "gaitswarm/agent_client/train_config.hpp"
+#include "gaitswarm/common/run_files.hpp"
+#include "gaitswarm/problem/problem.hpp"
+#include "gaitswarm/problem/train_config.hpp"
 #include "gaitswarm/master/status_server.hpp"
 #include "gaitswarm/net/session.hpp"
 #include "gaitswarm/pso/types.hpp"
@@ -27,7 +28,7 @@
 namespace gaitswarm::master {
 
 struct MasterOptions {
-  agent_client::TrainConfig config;
+  problem::TrainConfig config;
   net::tcp::endpoint listen{net::asio::ip::make_address("127.0.0.1"), 0};
   std::filesystem::path out_dir = ".";
   bool resume = false;               ///< continue from out_dir/master.json if present
@@ -39,16 +40,19 @@ struct MasterOptions {
   /// Extra best.json content for a position (the backend's describe(): units, robot type...);
   /// written under "describe" when set and not null.
   std::function<nlohmann::json(const std::vector<double>&)> describe;
+  /// Describes the run's objective (its box checks lbest positions); the default knows the
+  /// benchmark functions, `gaitswarm master` passes agent_client::describe_problem for gaits.
+  problem::Describer problem = problem::describe_benchmark;
 };
 
 /// Why a run with these totals stops (evaluation budget, target cost, wall time), or nothing.
-std::optional<std::string> stop_reason(const agent_client::TrainConfig& config, std::uint64_t evaluations,
+std::optional<std::string> stop_reason(const problem::TrainConfig& config, std::uint64_t evaluations,
                                        double best_cost, double elapsed_s);
 
 /// The stop reason of the run checkpointed in `out_dir`/master.json if that run has finished
 /// already (a resume would have nothing to do); nothing when there is no checkpoint or the run
 /// goes on. Throws on an unreadable checkpoint.
-std::optional<std::string> finished_run(const agent_client::TrainConfig& config, const std::filesystem::path& out_dir);
+std::optional<std::string> finished_run(const problem::TrainConfig& config, const std::filesystem::path& out_dir);
 
 class Master {
  public:
@@ -112,7 +116,7 @@ class Master {
   std::chrono::steady_clock::time_point started_at_;
   std::chrono::steady_clock::time_point first_lbest_at_;
   std::chrono::duration<double> last_collect_{0};
-  std::unique_ptr<agent_client::Journal> exchange_log_;
+  std::unique_ptr<gaitswarm::Journal> exchange_log_;
   std::optional<std::string> stopping_;
   bool finished_ = false;
   std::vector<double> group_lbest_cost_;                        // last lbest per group (status)

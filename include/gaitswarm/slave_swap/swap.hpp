@@ -26,8 +26,9 @@
 #include <string>
 #include <vector>
 
-#include "gaitswarm/agent_client/run_files.hpp"
-#include "gaitswarm/agent_client/train_config.hpp"
+#include "gaitswarm/common/run_files.hpp"
+#include "gaitswarm/problem/problem.hpp"
+#include "gaitswarm/problem/train_config.hpp"
 #include "gaitswarm/net/session.hpp"
 #include "gaitswarm/pso/pools.hpp"
 
@@ -43,6 +44,9 @@ struct SwapOptions {
   std::filesystem::path port_file;           ///< if set, the bound agent port is written here
   net::SessionOptions session;
   double retry_s = 30.0;                     ///< master reconnect window
+  /// Describes the run's objective (its box checks reported positions); the default knows the
+  /// benchmark functions, `gaitswarm swap` passes agent_client::describe_problem for gaits.
+  problem::Describer problem = problem::describe_benchmark;
 };
 
 class SwapDaemon {
@@ -89,6 +93,7 @@ class SwapDaemon {
   void check_stragglers();
   /// Dimension of the search space: the box's, else that of the pool's points (0: none yet).
   std::size_t dimension() const;
+  std::optional<pso::SearchBox> problem_box(const problem::TrainConfig& config) const;
   /// The deadline in force: the configured one, or the automatic one from eval_times_.
   double straggler_deadline_s() const;
   /// A slot whose agent reported this iteration and is not evaluating a borrowed particle.
@@ -107,7 +112,7 @@ class SwapDaemon {
   std::vector<std::shared_ptr<net::Session>> agents_;   // by slot
 
   std::string run_id_;
-  std::optional<agent_client::TrainConfig> config_;
+  std::optional<problem::TrainConfig> config_;
   nlohmann::json params_config_;
   std::uint64_t seed_ = 0;
   std::optional<pso::LocalPool> lp_;
@@ -128,7 +133,7 @@ class SwapDaemon {
   std::deque<double> eval_times_;  ///< recent eval_seconds of the group (automatic deadline)
   std::uint64_t takeovers_ = 0;
   std::uint64_t evaluations_ = 0;
-  std::unique_ptr<agent_client::Journal> journal_;
+  std::unique_ptr<gaitswarm::Journal> journal_;
   bool finished_ = false;
   std::shared_ptr<bool> alive_;
   std::function<void(int)> on_finished_;

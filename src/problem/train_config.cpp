@@ -1,4 +1,4 @@
-#include "gaitswarm/agent_client/train_config.hpp"
+#include "gaitswarm/problem/train_config.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -6,7 +6,7 @@
 #include "gaitswarm/common/config.hpp"
 #include "gaitswarm/common/error.hpp"
 
-namespace gaitswarm::agent_client {
+namespace gaitswarm::problem {
 
 std::int64_t TrainConfig::max_iterations() const {
   const std::int64_t particles = std::int64_t{groups()} * agents_per_group();
@@ -53,14 +53,4 @@ TrainConfig load_train_config(const std::filesystem::path& file) {
   return parse_train_config(r.json(), file.string());
 }
 
-std::uint64_t derive_seed(std::uint64_t base, std::uint64_t a, std::uint64_t b) {
-  auto mix = [](std::uint64_t z) {
-    z += 0x9e3779b97f4a7c15ULL;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  };
-  return mix(mix(mix(base) ^ (a + 0x632be59bd9b4e019ULL)) ^ (b + 0x8cb92ba72f3d8dd7ULL));
-}
-
-}  // namespace gaitswarm::agent_client
+}  // namespace gaitswarm::problem

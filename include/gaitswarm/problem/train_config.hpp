@@ -33,7 +33,7 @@
 
 #include "gaitswarm/optim/run_config.hpp"
 
-namespace gaitswarm::agent_client {
+namespace gaitswarm::problem {
 
 struct DistributedOptions {
   double eval_cost_ms = 0.0;          ///< busy CPU time added per evaluation (benchmarks), ms
@@ -69,8 +69,4 @@ TrainConfig parse_train_config(const nlohmann::json& j, const std::string& sourc
 /// Reads and parses a file. Throws ConfigError.
 TrainConfig load_train_config(const std::filesystem::path& file);
 
-/// A seed derived from `base` and up to two indices (SplitMix64 mixing): independent streams for
-/// groups, particles and iterations that do not depend on process restarts.
-std::uint64_t derive_seed(std::uint64_t base, std::uint64_t a, std::uint64_t b = 0);
-
-}  // namespace gaitswarm::agent_client
+}  // namespace gaitswarm::problem

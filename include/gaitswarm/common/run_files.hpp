@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace gaitswarm::agent_client {
+namespace gaitswarm {
 
 /// Writes `content` to `file` atomically: temp file in the same directory, then rename.
 /// A reader (or a restarted process after kill -9) sees the old or the new content, never a
@@ -36,4 +36,4 @@ class Journal {
   int fd_ = -1;
 };
 
-}  // namespace gaitswarm::agent_client
+}  // namespace gaitswarm

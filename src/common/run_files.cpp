@@ -1,4 +1,4 @@
-#include "gaitswarm/agent_client/run_files.hpp"
+#include "gaitswarm/common/run_files.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace gaitswarm::agent_client {
+namespace gaitswarm {
 
 namespace {
 [[noreturn]] void sys_fail(const std::string& what, const std::filesystem::path& f) {
@@ -78,4 +78,4 @@ std::vector<nlohmann::json> Journal::read(const std::filesystem::path& file) {
   return out;
 }
 
-}  // namespace gaitswarm::agent_client
+}  // namespace gaitswarm

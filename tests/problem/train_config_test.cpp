@@ -1,10 +1,10 @@
 // The run config of the daemons: the optional "distributed" and "simulator" sections.
 #include <gtest/gtest.h>
 
-#include "gaitswarm/agent_client/train_config.hpp"
+#include "gaitswarm/problem/train_config.hpp"
 #include "gaitswarm/common/error.hpp"
 
-namespace gaitswarm::agent_client {
+namespace gaitswarm::problem {
 namespace {
 
 nlohmann::json base() {
@@ -70,4 +70,4 @@ TEST(TrainConfig, GaitSwitchKeys) {
 }
 
 }  // namespace
-}  // namespace gaitswarm::agent_client
+}  // namespace gaitswarm::problem

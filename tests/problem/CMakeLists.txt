@@ -1,0 +1,3 @@
+gaitswarm_test(gaitswarm_problem_tests
+  SOURCES train_config_test.cpp problem_test.cpp
+  DEPS gaitswarm::problem)
