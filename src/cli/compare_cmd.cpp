@@ -548,8 +548,7 @@ int run_compare(const CompareArgs& a) {
   if (gait && cfg.protocol.trials > 0 && !g_compare_stop) {
     tests.emplace();
     const auto table = walk_engine::load_parameter_table(fitness::resolve_config_path(cfg.objective.value("parameter_space", std::string())));
-    const auto base = walk_engine::load_walk_parameter_file(
-        fitness::resolve_config_path(cfg.objective.value("base", std::string("configs/walk/default.json"))), walk_engine::WalkParameters{}, table);
+    const auto base = fitness::load_gait_file(cfg.objective.value("base", std::string("configs/walk/default.json")), table);
     fitness::ProtocolParams sp, tp;
     sp.protocol = fitness::Protocol::Straight;
     tp.protocol = fitness::Protocol::Turn;
@@ -571,7 +570,7 @@ int run_compare(const CompareArgs& a) {
     };
     for (const auto alg : cfg.algorithms) {
       const fs::path f = dir / ("best_" + optim::to_string(alg) + ".json");
-      if (fs::exists(f)) add(optim::to_string(alg), walk_engine::load_walk_parameter_file(f, base, table));
+      if (fs::exists(f)) add(optim::to_string(alg), fitness::load_gait_file(f.string(), table));
     }
     if (cfg.protocol.include_default) add("default", base);
     std::stable_sort(jobs.begin(), jobs.end(), [](const ProtocolJob& x, const ProtocolJob& y) {

@@ -27,6 +27,7 @@
 #include "gaitswarm/fitness/config.hpp"
 #include "gaitswarm/fitness/episode.hpp"
 #include "gaitswarm/fitness/protocol.hpp"
+#include "gaitswarm/fitness/gait_files.hpp"
 #include "gaitswarm/walk_engine/parameter_files.hpp"
 #include "gaitswarm/walk_engine/parameters.hpp"
 
@@ -124,7 +125,7 @@ int run_eval(const EvalOptions& o) {
   const auto table = walk_engine::load_parameter_table(o.table_file.empty() ? dir / "walk/parameters.json" : std::filesystem::path(o.table_file));
   const auto defaults = walk_engine::load_walk_parameters(dir / "walk/default.json", table);
   const walk_engine::WalkParameters walk =
-      o.params_file.empty() ? defaults : walk_engine::load_walk_parameter_file(o.params_file, defaults, table);
+      o.params_file.empty() ? defaults : fitness::load_gait_file(o.params_file, table);
   const fitness::FitnessConfig fc =
       fitness::load_fitness_config(o.fitness_file.empty() ? dir / "fitness/f1.json" : std::filesystem::path(o.fitness_file));
 
@@ -152,7 +153,7 @@ int run_eval(const EvalOptions& o) {
   if (!o.straight_params_file.empty()) {
     // Layered learning's two sets: --params while turning, --straight-params otherwise.
     fitness::GaitSwitch sw;
-    sw.straight = walk_engine::load_walk_parameter_file(o.straight_params_file, defaults, table);
+    sw.straight = fitness::load_gait_file(o.straight_params_file, table);
     if (sw.straight.robot_type != walk.robot_type)
       throw ConfigError("--straight-params: robot type " + std::to_string(sw.straight.robot_type) + ", --params: " +
                         std::to_string(walk.robot_type));
@@ -228,7 +229,8 @@ void add_eval(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<EvalOptions>();
   auto* sub = app.add_subcommand("eval", "test protocols of the paper: straight 15 m (Table 2), turns (Table 3)");
   sub->add_option("--params", o->params_file,
-                  "walk config, training result best.json or {name: value}; overlays configs/walk/default.json");
+                  "walk config, training result best.json or {name: value}; a result overlays its describe.base, else "
+                  "configs/walk/default.json");
   sub->add_option("--straight-params", o->straight_params_file,
                   "second parameter set, used while walking straight; --params is then used while turning, "
                   "switched while walking (layered learning: stage 1 here, stage 2 in --params)");

@@ -15,6 +15,7 @@
 #include "gaitswarm/common/log.hpp"
 #include "gaitswarm/fitness/episode.hpp"
 #include "gaitswarm/report/csv.hpp"
+#include "gaitswarm/fitness/gait_files.hpp"
 #include "gaitswarm/walk_engine/parameter_files.hpp"
 #include "gaitswarm/walk_engine/parameters.hpp"
 
@@ -117,10 +118,8 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
   const auto defaults = we::load_walk_parameters(dir / "walk/default.json", table);
   // Each candidate on the same base as best.json (its objective's base walk file).
   we::WalkParameters base = defaults;
-  if (best.contains("describe") && best.at("describe").contains("base")) {
-    const fs::path b = best.at("describe").at("base").get<std::string>();
-    base = we::load_walk_parameter_file(b.is_absolute() || fs::exists(b) ? b : dir.parent_path() / b, defaults, table);
-  }
+  if (best.contains("describe") && best.at("describe").contains("base"))
+    base = fitness::load_gait_file(best.at("describe").at("base").get<std::string>(), table);
   for (Candidate& c : cands) {
     we::WalkParameters w = base;
     std::vector<double> x;
@@ -130,7 +129,7 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
   std::optional<fitness::GaitSwitch> sw;
   if (o.straight_params) {
     fitness::GaitSwitch g;
-    g.straight = we::load_walk_parameter_file(*o.straight_params, defaults, table);
+    g.straight = fitness::load_gait_file(o.straight_params->string(), table);
     g.turn_threshold = o.switch_turn_rate;
     g.blend_s = o.switch_blend_s;
     sw = g;

@@ -25,6 +25,7 @@
 #include "gaitswarm/simspark/connection.hpp"
 #include "gaitswarm/simspark/server_check.hpp"
 #include "gaitswarm/walk_engine/navigation.hpp"
+#include "gaitswarm/fitness/gait_files.hpp"
 #include "gaitswarm/walk_engine/parameter_files.hpp"
 #include "gaitswarm/walk_engine/perception_adapter.hpp"
 #include "gaitswarm/walk_engine/walk_engine.hpp"
@@ -99,7 +100,7 @@ int run_walk(const WalkOptions& o) {
   const auto dir = we::find_config_dir();
   const auto table = we::load_parameter_table(o.table.empty() ? dir / "walk/parameters.json" : std::filesystem::path(o.table));
   const auto defaults = we::load_walk_parameters(dir / "walk/default.json", table);
-  we::WalkParameters params = o.params.empty() ? defaults : we::load_walk_parameter_file(o.params, defaults, table);
+  we::WalkParameters params = o.params.empty() ? defaults : fitness::load_gait_file(o.params, table);
   if (o.type >= 0) params.robot_type = o.type;
 
   std::unique_ptr<OwnSimulator> own;
@@ -231,7 +232,7 @@ void add_walk(CLI::App& app, int& exit_code) {
   auto* sub = app.add_subcommand("walk", "walk one NAO with a parameter file against a simulator over TCP");
   sub->add_option("--params", o->params,
                   "walk config ({optimised, fixed}), training result best.json ({parameters: {..}}) or "
-                  "{name: value}; overlays configs/walk/default.json");
+                  "{name: value}; a result overlays its describe.base, else configs/walk/default.json");
   sub->add_option("--table", o->table, "parameter table (default configs/walk/parameters.json)");
   sub->add_option("--forward", o->forward, "forward speed request, m/s (clamped to step_length per step)")->capture_default_str();
   sub->add_option("--side", o->side, "sideways speed request, m/s, + = left")->capture_default_str();

@@ -11,7 +11,7 @@ namespace fs = std::filesystem;
 fs::path resolve_config_path(const std::string& path) {
   const fs::path p(path);
   if (fs::exists(p)) return p;
-  if (p.is_absolute()) throw ConfigError(path + ": no such file");
+  if (p.is_absolute()) throw ConfigError(path + ": cannot open file");
   fs::path rel = p;
   if (auto it = p.begin(); it != p.end() && *it == "configs") {
     rel.clear();
@@ -21,10 +21,10 @@ fs::path resolve_config_path(const std::string& path) {
   try {
     dir = walk_engine::find_config_dir();
   } catch (const ConfigError& e) {
-    throw ConfigError(path + ": not found in the working directory, and " + e.what());
+    throw ConfigError(path + ": cannot open file: not found in the working directory, and " + e.what());
   }
   if (fs::exists(dir / rel)) return dir / rel;
-  throw ConfigError(path + ": not found in the working directory nor in " + dir.string());
+  throw ConfigError(path + ": cannot open file: not found in the working directory nor in " + dir.string());
 }
 
 namespace {

@@ -15,7 +15,7 @@ namespace gaitswarm::fitness {
 
 /// Where a config path points: as given if it exists (absolute or relative to the working
 /// directory), else inside walk_engine::find_config_dir() (a leading "configs/" removed).
-/// Throws ConfigError naming both places if neither exists.
+/// Throws ConfigError ("PATH: cannot open file", naming both places) if neither exists.
 std::filesystem::path resolve_config_path(const std::string& path);
 
 /// The walk a gait parameter file describes (file found by resolve_config_path):
