@@ -60,7 +60,7 @@ class NaoEpisodeBackend final : public FitnessBackend {
     // reports it and evaluates again; it is never turned into a fitness.
     fitness::NaoEvaluation r = backend_.evaluate(x, seed);
     Evaluation e;
-    e.cost = -r.fitness;
+    e.cost = pso::to_cost(pso::Sense::maximise, r.fitness);
     e.metrics = std::move(r.metrics);
     return e;
   }

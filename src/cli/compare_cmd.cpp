@@ -105,7 +105,8 @@ class Progress {
   Clock::time_point t0_, last_;
 };
 
-double to_fitness(double cost, bool gait) { return gait ? -cost : cost; }
+pso::Sense sense_of(bool gait) { return gait ? pso::Sense::maximise : pso::Sense::minimise; }
+double to_fitness(double cost, bool gait) { return pso::from_cost(sense_of(gait), cost); }
 
 // ---- outputs -----------------------------------------------------------------------------
 
@@ -426,7 +427,7 @@ int replot(const CompareConfig& cfg, const fs::path& dir) {
     for (auto& r : runs)
       if (optim::to_string(r.algorithm) == alg && r.seed == std::stoull(seed)) {
         const double f = std::stod(fit);
-        r.trace.emplace_back(std::stoll(ev), gait ? -f : f);
+        r.trace.emplace_back(std::stoll(ev), pso::to_cost(sense_of(gait), f));
       }
   }
   write_plot(dir, cfg, runs, gait);
@@ -481,7 +482,7 @@ int run_compare(const CompareArgs& a) {
   int failures = 0;
   bool interrupted = false;
   {
-    ParallelEvaluator ev(tc, cfg.workers, gait ? -cfg.failed_fitness : 1e300, g_compare_stop);
+    ParallelEvaluator ev(tc, cfg.workers, gait ? pso::to_cost(pso::Sense::maximise, cfg.failed_fitness) : 1e300, g_compare_stop);
     const auto& backend = ev.backend();
     names = backend.parameter_names();
     const pso::SearchBox box = backend.box(), init = backend.init_box();

@@ -55,7 +55,7 @@ int run_history(const HistoryArgs& a) {
   } catch (const ConfigError&) {
     // Backend not available on this host: columns x0..x(D-1).
   }
-  const auto rows = master::write_history_csv(dir, names, config.run.objective.is_gait());
+  const auto rows = master::write_history_csv(dir, names, config.run.objective.sense());
   logger("history")->info("{}: {} evaluations from {} group journals", (dir / "history.csv").string(), rows,
                           config.groups());
   return 0;

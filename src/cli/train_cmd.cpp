@@ -414,7 +414,7 @@ int run_train(const TrainArgs& a) {
     names = agent_client::make_backend(config)->parameter_names();
   } catch (const gaitswarm::ConfigError&) {
   }
-  const auto rows = master::write_history_csv(dir, names, config.run.objective.is_gait());
+  const auto rows = master::write_history_csv(dir, names, config.run.objective.sense());
   try {
     const auto best = nlohmann::json::parse(gaitswarm::read_file(dir / "best.json"));
     log->info("finished ({}): best cost {} after {} evaluations; {} history rows; results in {}",

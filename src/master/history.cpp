@@ -13,7 +13,7 @@
 namespace gaitswarm::master {
 
 std::size_t write_history_csv(const std::filesystem::path& run_dir, const std::vector<std::string>& names,
-                              bool maximise) {
+                              pso::Sense sense) {
   std::vector<nlohmann::json> rows;
   const std::regex journal_name(R"(evaluations_g[0-9]+\.jsonl)");
   for (const auto& entry : std::filesystem::directory_iterator(run_dir)) {
@@ -39,7 +39,7 @@ std::size_t write_history_csv(const std::filesystem::path& run_dir, const std::v
     const double cost = r.at("cost").get<double>();
     out << r.at("t").get<double>() << ',' << r.at("group").get<int>() << ',' << r.at("agent").get<std::string>()
         << ',' << r.at("particle").get<int>() << ',' << r.at("iteration").get<std::uint64_t>() << ','
-        << (maximise ? -cost : cost) << ',' << cost;
+        << pso::from_cost(sense, cost) << ',' << cost;
     for (double x : r.at("position")) out << ',' << x;
     const auto it = r.find("metrics");
     for (const auto& m : metrics) {

@@ -344,8 +344,7 @@ void Master::write_results() {
                {"parameters", params},
                {"position", best_.position},
                {"cost", valid ? json(best_.cost) : json(nullptr)},
-               // The user's fitness: gait fitness is maximised (cost = -fitness), functions minimised.
-               {"fitness", valid ? json(run.objective.is_gait() ? -best_.cost : best_.cost) : json(nullptr)},
+               {"fitness", valid ? json(pso::from_cost(run.objective.sense(), best_.cost)) : json(nullptr)},
                {"evaluations", evaluations()},
                {"exchanges", exchange_},
                {"best_exchange", best_exchange_},

@@ -13,11 +13,10 @@ constexpr std::size_t kMaxCurvePoints = 1000;
 
 json Master::status() const {
   const auto& run = opt_.config.run;
-  const bool gait = run.objective.is_gait();
-  // The user's fitness: a gait's fitness is maximised (cost = -fitness), a function's cost minimised.
-  const auto fitness = [gait](double cost) -> json {
+  const pso::Sense sense = run.objective.sense();
+  const auto fitness = [sense](double cost) -> json {
     if (!std::isfinite(cost) || cost >= pso::kUnevaluated) return nullptr;
-    return gait ? -cost : cost;
+    return pso::from_cost(sense, cost);
   };
   const std::uint64_t evals = evaluations();
   const double elapsed = elapsed_s();
@@ -56,7 +55,7 @@ json Master::status() const {
           {"finished", stopping_.has_value()},
           {"algorithm", optim::to_string(run.algorithm)},
           {"objective", run.objective.function},
-          {"maximise", gait},
+          {"maximise", sense == pso::Sense::maximise},
           {"evaluations", evals},
           {"max_evaluations", budget},
           {"evaluations_per_s", rate},

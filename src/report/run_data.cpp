@@ -1,5 +1,7 @@
 #include "gaitswarm/report/run_data.hpp"
 
+#include "gaitswarm/pso/types.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -81,7 +83,7 @@ std::vector<Evaluation> read_journals(const fs::path& dir, bool maximise, std::v
         ev.particle = j.at("particle").get<int>();
         ev.iteration = j.at("iteration").get<std::uint64_t>();
         ev.cost = j.at("cost").get<double>();
-        ev.fitness = maximise ? -ev.cost : ev.cost;
+        ev.fitness = pso::from_cost(maximise ? pso::Sense::maximise : pso::Sense::minimise, ev.cost);
         ev.params = j.at("position").get<std::vector<double>>();
         out.push_back(std::move(ev));
       } catch (const json::exception&) {

@@ -107,7 +107,7 @@ TEST(SwapUnevaluatedReport, FirstEvaluationGivenUpIsJournaledNotEvaluatedAndTheS
   EXPECT_GE(evaluated_later, 5U);
   EXPECT_EQ(c.swap_evaluations(0), evaluated_lines(journal));
   // history.csv: a row per evaluated journal line; the skipped evaluation has none.
-  EXPECT_EQ(master::write_history_csv(c.master_dir(), {}, false), evaluated_lines(journal));
+  EXPECT_EQ(master::write_history_csv(c.master_dir(), {}, pso::Sense::minimise), evaluated_lines(journal));
 }
 
 }  // namespace

@@ -56,6 +56,9 @@ struct ObjectiveConfig {
   double switch_turn_rate = 0.3;
   double switch_blend_s = 0.5;
   bool is_gait() const { return function == "gait"; }
+  /// The user's sense of the objective: a gait's fitness is maximised (cost = -fitness,
+  /// pso::to_cost), a benchmark function's cost minimised.
+  pso::Sense sense() const { return is_gait() ? pso::Sense::maximise : pso::Sense::minimise; }
 };
 
 struct RunConfig {

@@ -97,7 +97,6 @@ class PclpsoEngine {
     LocalPool pool;
     Rng swap_rng;
   };
-  void advance_iteration();
   void end_iteration();
   bool step_particle(std::size_t g, std::size_t s);
 
