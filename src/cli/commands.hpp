@@ -4,6 +4,7 @@
 /// Commands throw for configuration errors; main() prints them and exits with status 2.
 
 #include <CLI/CLI.hpp>
+#include <string>
 
 namespace gaitswarm::cli {
 
@@ -18,5 +19,12 @@ void add_agent(CLI::App& app, int& exit_code);    ///< particle agent (Algorithm
 void add_compare(CLI::App& app, int& exit_code);  ///< algorithm comparison experiment
 void add_report(CLI::App& app, int& exit_code);   ///< HTML report of a run directory
 void add_history(CLI::App& app, int& exit_code);  ///< history.csv from the groups' journals
+
+/// --params of the commands that walk a gait (walk, eval): read by fitness::load_gait_file.
+inline CLI::Option* add_params_option(CLI::App* sub, std::string& file) {
+  return sub->add_option("--params", file,
+                         "walk config ({optimised, fixed}), training result best.json ({parameters: {..}}) or "
+                         "{name: value}; a result overlays its describe.base, else configs/walk/default.json");
+}
 
 }  // namespace gaitswarm::cli

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-#include "cli/own_simulator.hpp"
+#include "gaitswarm/experiment/own_simulator.hpp"
 #include "gaitswarm/common/config.hpp"
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/common/log.hpp"
@@ -86,39 +86,6 @@ std::string fmt(double v, int prec) {
   return os.str();
 }
 
-void print_table(const fitness::ProtocolParams& p, const std::vector<fitness::ProtocolSummary>& s) {
-  std::cout << (p.protocol == fitness::Protocol::Straight ? "straight " + fmt(p.distance, 1) + " m"
-                                                          : "turn, target " + fmt(p.turn_distance, 1) + " m away")
-            << "\n";
-  std::cout << std::left << std::setw(8) << "angle" << std::setw(8) << "trials" << std::setw(8) << "errors"
-            << std::setw(7) << "falls" << std::setw(10) << "finished" << std::setw(12) << "mean t (s)" << std::setw(14)
-            << "mean v (m/s)" << std::setw(20) << "x_f range (mm)" << std::setw(14) << "rot max (deg)"
-            << "ZMP margin min/mean (mm)\n";
-  for (const auto& e : s) {
-    std::string xf = e.x_f_min ? fmt(*e.x_f_min * 1000, 1) + " .. " + fmt(*e.x_f_max * 1000, 1) : "-";
-    std::string zm = e.min_zmp_margin ? fmt(*e.min_zmp_margin * 1000, 1) + " / " + fmt(e.mean_zmp_margin * 1000, 1) : "-";
-    std::cout << std::left << std::setw(8) << fmt(e.angle * 180 / std::numbers::pi, 0) << std::setw(8) << e.trials
-              << std::setw(8) << e.errors << std::setw(7) << e.falls << std::setw(10) << e.finished << std::setw(12)
-              << fmt(e.mean_time_s, 2) << std::setw(14) << fmt(e.mean_speed_mps, 3) << std::setw(20) << xf
-              << std::setw(14) << fmt(e.max_switch_rotation * 180 / std::numbers::pi, 2) << zm << "\n";
-  }
-}
-
-/// describe.switch {turn_rate, blend_s} of a training result, if the file has one.
-std::optional<std::pair<double, double>> read_switch(const std::string& file) {
-  if (file.empty()) return std::nullopt;
-  std::ifstream in(file);
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  if (!j.is_object() || !j.contains("describe") || !j.at("describe").is_object()) return std::nullopt;
-  const auto& d = j.at("describe");
-  if (!d.contains("switch") || !d.at("switch").is_object()) return std::nullopt;
-  const auto& s = d.at("switch");
-  const double rate = s.value("turn_rate", -1.0), blend = s.value("blend_s", -1.0);
-  if (!(rate >= 0.0 && rate <= 10.0 && blend >= 0.0 && blend <= 5.0))
-    throw ConfigError(file + ": describe.switch needs turn_rate in [0, 10] and blend_s in [0, 5]");
-  return std::pair{rate, blend};
-}
-
 int run_eval(const EvalOptions& o) {
   auto log = gaitswarm::logger("eval");
   const auto dir = walk_engine::find_config_dir();
@@ -129,21 +96,15 @@ int run_eval(const EvalOptions& o) {
   const fitness::FitnessConfig fc =
       fitness::load_fitness_config(o.fitness_file.empty() ? dir / "fitness/f1.json" : std::filesystem::path(o.fitness_file));
 
-  fitness::ProtocolParams pp;
-  pp.protocol = o.protocol == "turn" ? fitness::Protocol::Turn : fitness::Protocol::Straight;
-  pp.trials = o.trials;
-  pp.angles.clear();
-  for (const double a : o.angles_deg) pp.angles.push_back(a * std::numbers::pi / 180.0);
-  pp.seed = o.seed;
-  pp.time_limit = o.time_limit;
-  pp.distance = o.distance;
-  pp.turn_distance = o.distance;
+  const fitness::ProtocolParams pp =
+      fitness::protocol_params(o.protocol == "turn" ? fitness::Protocol::Turn : fitness::Protocol::Straight, o.trials,
+                               o.angles_deg, o.distance, o.time_limit, o.seed);
 
-  std::unique_ptr<OwnSimulator> sim;
+  std::unique_ptr<experiment::OwnSimulator> sim;
   std::string host = o.host;
   int agent_port = o.port, monitor_port = o.monitor_port;
   if (o.host.empty()) {
-    sim = std::make_unique<OwnSimulator>(o.physics);
+    sim = std::make_unique<experiment::OwnSimulator>(o.physics);
     host = "127.0.0.1";
     agent_port = sim->agent_port();
     monitor_port = sim->monitor_port();
@@ -160,7 +121,7 @@ int run_eval(const EvalOptions& o) {
     sw.blend_s = o.switch_blend_s;
     sw.turn_threshold = o.switch_turn_rate;
     // A training result carries the switch it was trained with (describe.switch): its default.
-    if (const auto d = read_switch(o.params_file)) {
+    if (const auto d = fitness::read_gait_switch(o.params_file)) {
       if (!o.rate_given) sw.turn_threshold = d->first;
       if (!o.blend_given) sw.blend_s = d->second;
     }
@@ -173,9 +134,8 @@ int run_eval(const EvalOptions& o) {
     return 1;
   }
 
-  const std::vector<double> angles = pp.protocol == fitness::Protocol::Straight ? std::vector<double>{0.0} : pp.angles;
-  const int total = pp.trials * static_cast<int>(angles.size());
-  Progress progress(total);
+  std::vector<fitness::TrialRecord> trials = fitness::protocol_trials(pp);
+  Progress progress(static_cast<int>(trials.size()));
   std::vector<fitness::TrialRecord> records;
   std::ofstream csv;
   if (!o.csv_file.empty()) {
@@ -183,35 +143,26 @@ int run_eval(const EvalOptions& o) {
     if (!csv) throw ConfigError(o.csv_file + ": cannot write");
     csv << fitness::trial_csv_header() << "\n";
   }
-  Rng seeds(pp.seed);
   int done = 0;
-  for (const double angle : angles) {
-    for (int i = 0; i < pp.trials; ++i) {
-      fitness::TrialRecord rec;
-      rec.index = i;
-      rec.angle = angle;
-      rec.seed = seeds.split();
-      rec.outcome = runner.run(walk, fitness::protocol_goal(pp, angle), fitness::protocol_start(pp), rec.seed);
-      if (csv) csv << fitness::trial_csv_line(rec) << std::endl;
-      std::string last;
-      if (rec.outcome.ok()) {
-        const auto& r = *rec.outcome.result;
-        last = "last: " + fmt(r.time, 2) + " s" + (r.fell ? ", fell" : "") + (r.finished ? "" : ", not finished");
-      } else {
-        last = "last: error: " + rec.outcome.error->message;
-        if (rec.outcome.error->kind == fitness::EpisodeErrorKind::Connection ||
-            rec.outcome.error->kind == fitness::EpisodeErrorKind::Timeout) {
-          records.push_back(std::move(rec));
-          std::cerr << "\ngaitswarm eval: lost the simulator: " << last << "\n";
-          return 1;
-        }
+  for (fitness::TrialRecord& rec : trials) {
+    fitness::run_trial(runner, walk, pp, rec);
+    if (csv) csv << fitness::trial_csv_line(rec) << std::endl;
+    std::string last;
+    if (rec.outcome.ok()) {
+      const auto& r = *rec.outcome.result;
+      last = "last: " + fmt(r.time, 2) + " s" + (r.fell ? ", fell" : "") + (r.finished ? "" : ", not finished");
+    } else {
+      last = "last: error: " + rec.outcome.error->message;
+      if (fitness::simulator_lost(rec.outcome)) {
+        std::cerr << "\ngaitswarm eval: lost the simulator: " << last << "\n";
+        return 1;
       }
-      records.push_back(std::move(rec));
-      progress.update(++done, last);
     }
+    records.push_back(std::move(rec));
+    progress.update(++done, last);
   }
   const auto summary = fitness::summarise_trials(pp, records);
-  print_table(pp, summary);
+  std::cout << fitness::protocol_table(pp, summary);
   if (!o.json_file.empty()) {
     std::ofstream js(o.json_file);
     if (!js) throw ConfigError(o.json_file + ": cannot write");
@@ -228,9 +179,7 @@ int run_eval(const EvalOptions& o) {
 void add_eval(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<EvalOptions>();
   auto* sub = app.add_subcommand("eval", "test protocols of the paper: straight 15 m (Table 2), turns (Table 3)");
-  sub->add_option("--params", o->params_file,
-                  "walk config, training result best.json or {name: value}; a result overlays its describe.base, else "
-                  "configs/walk/default.json");
+  add_params_option(sub, o->params_file);
   sub->add_option("--straight-params", o->straight_params_file,
                   "second parameter set, used while walking straight; --params is then used while turning, "
                   "switched while walking (layered learning: stage 1 here, stage 2 in --params)");

@@ -21,10 +21,13 @@
 #include <Eigen/Geometry>
 
 #include "cli/commands.hpp"
-#include "cli/own_simulator.hpp"
+#include "gaitswarm/experiment/own_simulator.hpp"
+#include "gaitswarm/experiment/walk_telemetry.hpp"
 #include "gaitswarm/simspark/connection.hpp"
 #include "gaitswarm/simspark/server_check.hpp"
 #include "gaitswarm/walk_engine/navigation.hpp"
+#include "gaitswarm/fitness/config.hpp"
+#include "gaitswarm/fitness/fall.hpp"
 #include "gaitswarm/fitness/gait_files.hpp"
 #include "gaitswarm/walk_engine/parameter_files.hpp"
 #include "gaitswarm/walk_engine/perception_adapter.hpp"
@@ -48,41 +51,6 @@ struct WalkOptions {
   std::string telemetry;
 };
 
-/// Writes the walk telemetry of `gaitswarm report` (docs/report.md: walk_telemetry.csv): the
-/// engine's plan-frame values mapped to the field with the pose sensed before the first step.
-class TelemetryWriter {
- public:
-  explicit TelemetryWriter(const std::string& file) : out_(file) {
-    if (!out_) throw std::runtime_error("cannot write " + file);
-    out_ << "t,com_plan_x,com_plan_y,com_x,com_y,zmp_x,zmp_y,swing_x,swing_z,torso_x,torso_y\n";
-  }
-  void anchor(const Eigen::Vector2d& pos, double yaw) {
-    if (anchored_) return;
-    anchored_ = true;
-    origin_ = pos;
-    rot_ = Eigen::Rotation2Dd(yaw).toRotationMatrix();
-  }
-  void row(double t, const we::Telemetry& tel, const std::optional<Eigen::Vector2d>& torso) {
-    if (!anchored_) return;
-    auto w = [&](const Eigen::Vector2d& v) -> Eigen::Vector2d { return origin_ + rot_ * v; };
-    const auto nan2 = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
-    const Eigen::Vector2d cp = w(tel.com_planned);
-    const Eigen::Vector2d cm = tel.com_measured ? w(*tel.com_measured) : nan2;
-    const Eigen::Vector2d zm = tel.cop_measured ? w(*tel.cop_measured) : nan2;
-    const we::Pose2& sw = tel.support == nao::Side::Left ? tel.right_foot : tel.left_foot;
-    const Eigen::Vector2d swing = w({sw.x, sw.y});
-    const Eigen::Vector2d tp = torso ? *torso : nan2;
-    out_ << t << ',' << cp.x() << ',' << cp.y() << ',' << cm.x() << ',' << cm.y() << ',' << zm.x() << ',' << zm.y()
-         << ',' << swing.x() << ',' << tel.swing_z << ',' << tp.x() << ',' << tp.y() << '\n';
-  }
-
- private:
-  std::ofstream out_;
-  bool anchored_ = false;
-  Eigen::Vector2d origin_{0, 0};
-  Eigen::Matrix2d rot_ = Eigen::Matrix2d::Identity();
-};
-
 struct WalkResult {
   double distance = 0, time = 0;
   bool fell = false, absolute = false;
@@ -103,13 +71,13 @@ int run_walk(const WalkOptions& o) {
   we::WalkParameters params = o.params.empty() ? defaults : fitness::load_gait_file(o.params, table);
   if (o.type >= 0) params.robot_type = o.type;
 
-  std::unique_ptr<OwnSimulator> own;
+  std::unique_ptr<experiment::OwnSimulator> own;
   simspark::ConnectionOptions co;
   simspark::TrainerOptions to;
   co.port = static_cast<std::uint16_t>(o.port);
   to.port = static_cast<std::uint16_t>(o.monitor_port);
   if (o.host.empty()) {
-    own = std::make_unique<OwnSimulator>(o.physics);
+    own = std::make_unique<experiment::OwnSimulator>(o.physics);
     co.port = static_cast<std::uint16_t>(own->agent_port());
     to.port = static_cast<std::uint16_t>(own->monitor_port());
   } else {
@@ -139,8 +107,8 @@ int run_walk(const WalkOptions& o) {
   if (!have_trainer)
     std::cerr << "gaitswarm walk: no monitor port (" << trainer.last_error() << "); staying in the current play mode\n";
 
-  std::unique_ptr<TelemetryWriter> telemetry;
-  if (!o.telemetry.empty()) telemetry = std::make_unique<TelemetryWriter>(o.telemetry);
+  std::unique_ptr<experiment::WalkTelemetryWriter> telemetry;
+  if (!o.telemetry.empty()) telemetry = std::make_unique<experiment::WalkTelemetryWriter>(o.telemetry);
   we::WalkEngine engine(params);
   we::HeadingEstimator heading;
   we::SyncClock clock;
@@ -148,7 +116,12 @@ int run_walk(const WalkOptions& o) {
   simspark::Perception frame;
   WalkResult res;
   std::optional<Eigen::Vector2d> start_pos, last_pos;
-  double start_time = -1, start_yaw = 0, up_z = 9.81, stop_at = -1;
+  double start_time = -1, start_yaw = 0, stop_at = -1;
+  // The fall rule of the fitness episodes (configs/fitness/f1.json "fall"), so that `walk` and
+  // `eval` agree about a fall.
+  const auto fc = fitness::load_fitness_config(we::find_config_dir() / "fitness/f1.json");
+  fitness::TiltEstimator tilt(fc.episode.tilt_gain, fc.episode.tilt_acc_tolerance);
+  fitness::FallDetector fall(fc.fall);
   const bool straight = o.side == 0 && o.turn == 0;
   // Standing after the beam until the robot is still (the beam drops it and it rocks for a while;
   // a walk started from that swing depends on when exactly it started): at least settle_min,
@@ -196,8 +169,10 @@ int run_walk(const WalkOptions& o) {
       res.distance = (*last_pos - *start_pos).norm();
       res.absolute = true;
     }
-    up_z = 0.9 * up_z + 0.1 * sensors.acc.z();
-    if (up_z < 4.0 || (sensors.torso_position && sensors.torso_position->z() < 0.2)) res.fell = true;
+    tilt.update(sensors.gyro, sensors.acc, 0.02);  // one 20 ms cycle per frame
+    const std::optional<double> head_z =
+        frame.see && frame.see->mypos ? std::optional<double>(frame.see->mypos->z()) : std::nullopt;
+    if (fall.update(t, tilt.tilt(), head_z)) res.fell = true;
     if (stop_at < 0 && (res.fell || res.distance >= o.distance || res.time >= o.time)) stop_at = t;
     if (stop_at >= 0 && (res.fell || engine.phase() == we::WalkPhase::Standing || t > stop_at + 3.0)) break;
     const auto out = engine.update(sensors, req);
@@ -230,9 +205,7 @@ int run_walk(const WalkOptions& o) {
 void add_walk(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<WalkOptions>();
   auto* sub = app.add_subcommand("walk", "walk one NAO with a parameter file against a simulator over TCP");
-  sub->add_option("--params", o->params,
-                  "walk config ({optimised, fixed}), training result best.json ({parameters: {..}}) or "
-                  "{name: value}; a result overlays its describe.base, else configs/walk/default.json");
+  add_params_option(sub, o->params);
   sub->add_option("--table", o->table, "parameter table (default configs/walk/parameters.json)");
   sub->add_option("--forward", o->forward, "forward speed request, m/s (clamped to step_length per step)")->capture_default_str();
   sub->add_option("--side", o->side, "sideways speed request, m/s, + = left")->capture_default_str();

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "gaitswarm/common/rng.hpp"
+#include "gaitswarm/fitness/protocol.hpp"
 
 namespace gaitswarm::fitness {
 
@@ -73,7 +74,7 @@ NaoEvaluation NaoFitnessBackend::evaluate(const walk_engine::WalkParameters& par
     EpisodeOutcome o = runner_.run(params, goal, cfg.episode.start, seeds.split());
     if (!o.ok()) {
       // A lost or stuck simulator: connect afresh on the next evaluation (it may be restarting).
-      if (o.error->kind == EpisodeErrorKind::Connection || o.error->kind == EpisodeErrorKind::Timeout) runner_.disconnect();
+      if (simulator_lost(o)) runner_.disconnect();
       throw EvaluationError(o.error->kind, o.error->message);
     }
     e.trials.push_back(std::move(*o.result));

@@ -1,5 +1,7 @@
 #include "gaitswarm/fitness/gait_files.hpp"
 
+#include <fstream>
+
 #include "gaitswarm/common/config.hpp"
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/walk_engine/parameter_files.hpp"
@@ -54,5 +56,27 @@ walk_engine::WalkParameters load_with_base(const std::string& path, const std::v
 walk_engine::WalkParameters load_gait_file(const std::string& path, const std::vector<walk_engine::ParameterSpec>& table) {
   return load_with_base(path, table, 0);
 }
+
+
+std::optional<std::pair<double, double>> read_gait_switch(const std::string& file) {
+  if (file.empty()) return std::nullopt;
+  fs::path found;
+  try {
+    found = resolve_config_path(file);
+  } catch (const ConfigError&) {
+    return std::nullopt;
+  }
+  std::ifstream in(found);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object() || !j.contains("describe") || !j.at("describe").is_object()) return std::nullopt;
+  const auto& d = j.at("describe");
+  if (!d.contains("switch") || !d.at("switch").is_object()) return std::nullopt;
+  const auto& s = d.at("switch");
+  const double rate = s.value("turn_rate", -1.0), blend = s.value("blend_s", -1.0);
+  if (!(rate >= 0.0 && rate <= 10.0 && blend >= 0.0 && blend <= 5.0))
+    throw ConfigError(file + ": describe.switch needs turn_rate in [0, 10] and blend_s in [0, 5]");
+  return std::pair{rate, blend};
+}
+
 
 }  // namespace gaitswarm::fitness

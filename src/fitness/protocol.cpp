@@ -2,13 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <numbers>
 #include <sstream>
+
+#include "gaitswarm/common/rng.hpp"
 
 namespace gaitswarm::fitness {
 
 namespace {
 double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
+std::string fmt(double v, int prec) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(prec) << v;
+  return os.str();
+}
 }  // namespace
 
 EpisodeGoal protocol_goal(const ProtocolParams& p, double angle) {
@@ -29,8 +37,48 @@ Eigen::Vector3d protocol_start(const ProtocolParams& p) {
   return p.protocol == Protocol::Straight ? p.straight_start : p.turn_start;
 }
 
+ProtocolParams protocol_params(Protocol protocol, int trials, const std::vector<double>& angles_deg, double distance,
+                               double time_limit, std::uint64_t seed) {
+  ProtocolParams p;
+  p.protocol = protocol;
+  p.trials = trials;
+  p.angles.clear();
+  for (const double a : angles_deg) p.angles.push_back(a * std::numbers::pi / 180.0);
+  p.distance = p.turn_distance = distance;
+  p.time_limit = time_limit;
+  p.seed = seed;
+  return p;
+}
+
+std::vector<double> protocol_angles(const ProtocolParams& p) {
+  return p.protocol == Protocol::Straight ? std::vector<double>{0.0} : p.angles;
+}
+
+std::vector<TrialRecord> protocol_trials(const ProtocolParams& p) {
+  std::vector<TrialRecord> trials;
+  Rng seeds(p.seed);
+  for (const double angle : protocol_angles(p)) {
+    for (int i = 0; i < p.trials; ++i) {
+      TrialRecord rec;
+      rec.index = i;
+      rec.angle = angle;
+      rec.seed = seeds.split();
+      trials.push_back(std::move(rec));
+    }
+  }
+  return trials;
+}
+
+void run_trial(EpisodeRunner& runner, const walk_engine::WalkParameters& walk, const ProtocolParams& p, TrialRecord& rec) {
+  rec.outcome = runner.run(walk, protocol_goal(p, rec.angle), protocol_start(p), rec.seed);
+}
+
+bool simulator_lost(const EpisodeOutcome& o) {
+  return !o.ok() && (o.error->kind == EpisodeErrorKind::Connection || o.error->kind == EpisodeErrorKind::Timeout);
+}
+
 std::vector<ProtocolSummary> summarise_trials(const ProtocolParams& p, const std::vector<TrialRecord>& records) {
-  std::vector<double> angles = p.protocol == Protocol::Straight ? std::vector<double>{0.0} : p.angles;
+  const std::vector<double> angles = protocol_angles(p);
   std::vector<ProtocolSummary> out;
   for (const double a : angles) {
     ProtocolSummary s;
@@ -142,6 +190,26 @@ std::string trial_csv_line(const TrialRecord& rec) {
   if (r.zmp_min_margin) os << *r.zmp_min_margin;
   os << ',' << r.zmp_mean_margin << ',' << r.reset_attempts;
   return os.str();
+}
+
+std::string protocol_table(const ProtocolParams& p, const std::vector<ProtocolSummary>& s) {
+  std::ostringstream out;
+  out << (p.protocol == Protocol::Straight ? "straight " + fmt(p.distance, 1) + " m"
+                                                          : "turn, target " + fmt(p.turn_distance, 1) + " m away")
+            << "\n";
+  out << std::left << std::setw(8) << "angle" << std::setw(8) << "trials" << std::setw(8) << "errors"
+            << std::setw(7) << "falls" << std::setw(10) << "finished" << std::setw(12) << "mean t (s)" << std::setw(14)
+            << "mean v (m/s)" << std::setw(20) << "x_f range (mm)" << std::setw(14) << "rot max (deg)"
+            << "ZMP margin min/mean (mm)\n";
+  for (const auto& e : s) {
+    std::string xf = e.x_f_min ? fmt(*e.x_f_min * 1000, 1) + " .. " + fmt(*e.x_f_max * 1000, 1) : "-";
+    std::string zm = e.min_zmp_margin ? fmt(*e.min_zmp_margin * 1000, 1) + " / " + fmt(e.mean_zmp_margin * 1000, 1) : "-";
+    out << std::left << std::setw(8) << fmt(e.angle * 180 / std::numbers::pi, 0) << std::setw(8) << e.trials
+              << std::setw(8) << e.errors << std::setw(7) << e.falls << std::setw(10) << e.finished << std::setw(12)
+              << fmt(e.mean_time_s, 2) << std::setw(14) << fmt(e.mean_speed_mps, 3) << std::setw(20) << xf
+              << std::setw(14) << fmt(e.max_switch_rotation * 180 / std::numbers::pi, 2) << zm << "\n";
+  }
+  return out.str();
 }
 
 }  // namespace gaitswarm::fitness

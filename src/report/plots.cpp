@@ -40,26 +40,6 @@ std::string tail_of(const fs::path& file, std::size_t max_chars) {
   return t.size() > max_chars ? "..." + t.substr(t.size() - max_chars) : t;
 }
 
-/// Runs `gnuplot plot.gp` in `dir`, its output going to dir/gnuplot.log.
-void run_gnuplot(const std::string& gnuplot, const fs::path& dir) {
-  const fs::path log = dir / "gnuplot.log";
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-  if (pid == 0) {
-    if (::chdir(dir.c_str()) != 0) ::_exit(126);
-    if (std::freopen("gnuplot.log", "w", stdout) == nullptr || ::dup2(1, 2) < 0) ::_exit(126);
-    ::execlp(gnuplot.c_str(), gnuplot.c_str(), "plot.gp", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
-    throw std::runtime_error("cannot run \"" + gnuplot + "\": is gnuplot installed (Debian package gnuplot-nox)?");
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error("gnuplot failed (" + log.string() + "):\n" + tail_of(log, 2000));
-}
-
 /// One panel of a figure: curves "using" columns of a data file.
 struct Curve {
   std::string file, x, y, style, title;
@@ -164,6 +144,25 @@ void gait_figures(const Telemetry& tel, const fs::path& dir, std::ostringstream&
 }
 
 }  // namespace
+
+void run_gnuplot(const std::string& gnuplot, const fs::path& dir, const std::string& script) {
+  const fs::path log = dir / "gnuplot.log";
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (pid == 0) {
+    if (::chdir(dir.c_str()) != 0) ::_exit(126);
+    if (std::freopen("gnuplot.log", "w", stdout) == nullptr || ::dup2(1, 2) < 0) ::_exit(126);
+    ::execlp(gnuplot.c_str(), gnuplot.c_str(), script.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+    throw std::runtime_error("cannot run \"" + gnuplot + "\": is gnuplot installed (Debian package gnuplot-nox)?");
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error("gnuplot failed (" + log.string() + "):\n" + tail_of(log, 2000));
+}
 
 std::string gnuplot_quote(const std::string& text) {
   std::string out = "'";

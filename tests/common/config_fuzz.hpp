@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "cli/compare_config.hpp"
+#include "gaitswarm/experiment/compare_config.hpp"
 #include "gaitswarm/problem/train_config.hpp"
 #include "gaitswarm/common/config.hpp"
 #include "gaitswarm/common/error.hpp"
@@ -44,7 +44,7 @@ inline bool load_config_text(ConfigKind kind, std::string_view text) {
       case ConfigKind::train: problem::parse_train_config(r.json(), "fuzz.json"); break;
       case ConfigKind::fitness: fitness::read_fitness_config(r); break;
       case ConfigKind::walk: walk_engine::read_walk_parameters(r, fuzz_table()); break;
-      case ConfigKind::compare: cli::parse_compare_config(r.json(), "fuzz.json"); break;
+      case ConfigKind::compare: experiment::parse_compare_config(r.json(), "fuzz.json"); break;
       case ConfigKind::count: break;
     }
     return true;

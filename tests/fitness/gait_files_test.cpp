@@ -83,6 +83,19 @@ TEST_F(GaitFiles, AResultOverlaysTheWalkOfItsBase) {
   EXPECT_EQ(we::to_vector(load_gait_file(plain.string(), table_)), x);
 }
 
+TEST_F(GaitFiles, TheSwitchATurnSetWasTrainedWith) {
+  const auto sw = read_gait_switch("configs/walk/layered_turn.json");
+  ASSERT_TRUE(sw);
+  EXPECT_DOUBLE_EQ(sw->first, 0.3);   // turn_rate, rad/s
+  EXPECT_DOUBLE_EQ(sw->second, 0.5);  // blend_s
+  EXPECT_FALSE(read_gait_switch("configs/walk/layered_straight.json"));
+  EXPECT_FALSE(read_gait_switch(""));
+  EXPECT_FALSE(read_gait_switch("configs/walk/no-such-file.json"));
+  test::TempDir dir("gait_files");
+  std::ofstream(dir / "bad.json") << nlohmann::json{{"describe", {{"switch", {{"turn_rate", 20.0}, {"blend_s", 0.5}}}}}};
+  EXPECT_THROW(read_gait_switch((dir / "bad.json").string()), ConfigError);
+}
+
 TEST_F(GaitFiles, ABaseLoopIsAnError) {
   test::TempDir dir("gait_files");
   const fs::path a = dir.path() / "a.json";

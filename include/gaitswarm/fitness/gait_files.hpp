@@ -6,6 +6,8 @@
 ///   const walk_engine::WalkParameters w = load_gait_file("configs/walk/layered_turn.json", table);
 
 #include <filesystem>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -26,5 +28,10 @@ std::filesystem::path resolve_config_path(const std::string& path);
 /// - a plain {name: value} overlay on configs/walk/default.json.
 /// Throws ConfigError for a missing or bad file and for a base chain longer than 8 (a loop).
 walk_engine::WalkParameters load_gait_file(const std::string& path, const std::vector<walk_engine::ParameterSpec>& table);
+
+/// describe.switch {turn_rate, blend_s} of a training result (the gait switch it was trained
+/// with), if the file has one; std::nullopt for an empty name, a missing file or no switch.
+/// Throws ConfigError for a switch outside turn_rate [0, 10], blend_s [0, 5].
+std::optional<std::pair<double, double>> read_gait_switch(const std::string& file);
 
 }  // namespace gaitswarm::fitness

@@ -41,6 +41,26 @@ struct TrialRecord {
   EpisodeOutcome outcome;
 };
 
+/// ProtocolParams in the user's units: `angles_deg` in degrees (turn), `distance` the straight
+/// distance and the turn target's distance, m.
+ProtocolParams protocol_params(Protocol protocol, int trials, const std::vector<double>& angles_deg, double distance,
+                               double time_limit, std::uint64_t seed);
+
+/// The angles a protocol walks: {0} for straight, p.angles for turn.
+std::vector<double> protocol_angles(const ProtocolParams& p);
+
+/// The protocol's trials in order, angle by angle, p.trials each, outcome empty. Trial k's seed
+/// is the k-th Rng(p.seed).split(): the same trial gets the same seed in eval, compare and
+/// validate, whichever worker runs it.
+std::vector<TrialRecord> protocol_trials(const ProtocolParams& p);
+
+/// Walks one trial: rec.outcome from `walk` on `runner` at rec.angle with rec.seed.
+void run_trial(EpisodeRunner& runner, const walk_engine::WalkParameters& walk, const ProtocolParams& p, TrialRecord& rec);
+
+/// Whether an outcome means the simulator is gone (connection lost or timed out), so the
+/// trials after it need a new one.
+bool simulator_lost(const EpisodeOutcome& outcome);
+
 /// Per-angle (or the single straight) summary.
 struct ProtocolSummary {
   double angle = 0;
@@ -61,6 +81,8 @@ std::vector<ProtocolSummary> summarise_trials(const ProtocolParams& p, const std
 /// JSON report: protocol, trials, falls, mean_time_s, mean_speed_mps (straight) or per-angle
 /// entries (turn), plus the stability measures.
 nlohmann::json protocol_json(const ProtocolParams& p, const std::vector<ProtocolSummary>& s);
+/// The summary as the text table `gaitswarm eval` prints: a title line, a header, one row per angle.
+std::string protocol_table(const ProtocolParams& p, const std::vector<ProtocolSummary>& s);
 /// CSV header and one line per trial.
 std::string trial_csv_header();
 std::string trial_csv_line(const TrialRecord& r);

@@ -28,6 +28,11 @@ struct PlotSet {
 /// Quotes `text` as a gnuplot single-quoted string ('' for a quote, newlines become spaces).
 std::string gnuplot_quote(const std::string& text);
 
+/// Runs `gnuplot SCRIPT` in `dir`, its output (stdout and stderr) going to dir/gnuplot.log; the
+/// one way gaitswarm draws a figure. Throws std::runtime_error if gnuplot cannot be started or
+/// fails (the message includes the end of its output).
+void run_gnuplot(const std::string& gnuplot, const std::filesystem::path& dir, const std::string& script = "plot.gp");
+
 /// Writes the data files and plot.gp into `dir` (created if needed) and runs `gnuplot`.
 /// Throws std::runtime_error if gnuplot cannot be started, fails, or a PNG is missing after it;
 /// the message includes the end of gnuplot's output (kept in dir/gnuplot.log).

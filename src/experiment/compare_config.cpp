@@ -1,4 +1,4 @@
-#include "cli/compare_config.hpp"
+#include "gaitswarm/experiment/compare_config.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -8,7 +8,7 @@
 #include "gaitswarm/common/config.hpp"
 #include "gaitswarm/common/error.hpp"
 
-namespace gaitswarm::cli {
+namespace gaitswarm::experiment {
 
 namespace {
 
@@ -151,4 +151,4 @@ CompareConfig load_compare_config(const std::filesystem::path& file) {
   return parse_compare_config(j, file.string());
 }
 
-}  // namespace gaitswarm::cli
+}  // namespace gaitswarm::experiment

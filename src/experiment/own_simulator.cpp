@@ -1,4 +1,4 @@
-#include "cli/own_simulator.hpp"
+#include "gaitswarm/experiment/own_simulator.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -15,7 +15,7 @@
 
 extern char** environ;
 
-namespace gaitswarm::cli {
+namespace gaitswarm::experiment {
 
 OwnSimulator::OwnSimulator(const std::string& physics, std::chrono::seconds timeout) {
   // One directory per simulator of this process: a counter, not the object's address (two workers'
@@ -89,4 +89,4 @@ void OwnSimulator::stop() {
   std::filesystem::remove_all(dir_, ec);
 }
 
-}  // namespace gaitswarm::cli
+}  // namespace gaitswarm::experiment

@@ -3,7 +3,7 @@
 // (gait objectives: a `gaitswarm sim --training` child) and its own fitness backend instance.
 // A batch is split across the workers; the seed of evaluation i of a run is
 // derive_seed(run seed, i), whichever worker evaluates it, so a run's episode seeds are
-// reproducible. The final test protocols run on the same kind of workers.
+// reproducible. The final test protocols run on the same kind of workers (protocol_jobs.hpp).
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -14,15 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "cli/own_simulator.hpp"
 #include "gaitswarm/agent_client/fitness_backend.hpp"
 #include "gaitswarm/problem/train_config.hpp"
-#include "gaitswarm/fitness/episode.hpp"
-#include "gaitswarm/fitness/protocol.hpp"
 #include "gaitswarm/optim/optimizer.hpp"
-#include "gaitswarm/walk_engine/parameters.hpp"
 
-namespace gaitswarm::cli {
+namespace gaitswarm::experiment {
 
 /// Thrown out of evaluate() once `stop` is set (Ctrl-C).
 struct CompareInterrupted : std::runtime_error {
@@ -70,22 +66,4 @@ class ParallelEvaluator final : public optim::Evaluator {
   std::atomic<int> failures_{0};
 };
 
-/// One test job: a walk run through one protocol (straight, or turn at the given angles).
-struct ProtocolJob {
-  std::string label;                  ///< algorithm name or "default"
-  walk_engine::WalkParameters walk;
-  fitness::ProtocolParams params;
-  std::vector<fitness::TrialRecord> records;  ///< filled by run_protocol_jobs
-  bool complete = false;
-};
-
-/// Runs the jobs on `workers` own simulators (one EpisodeRunner each), `fitness_file` the episode
-/// config, every job's trials seeded from its params.seed. `progress(done, total)` is called on the
-/// calling thread. A worker whose simulator is lost restarts it; one that cannot start one stops.
-/// Stops early when `stop` is set (jobs left incomplete). With `gait_switch`, every episode blends
-/// to its straight set on straight stretches (`gaitswarm eval --straight-params`).
-void run_protocol_jobs(std::vector<ProtocolJob>& jobs, const std::string& fitness_file, const std::string& physics,
-                       int workers, const std::atomic<bool>& stop, const std::function<void(int, int)>& progress,
-                       const std::optional<fitness::GaitSwitch>& gait_switch = std::nullopt);
-
-}  // namespace gaitswarm::cli
+}  // namespace gaitswarm::experiment

@@ -1,4 +1,4 @@
-#include "cli/validate.hpp"
+#include "gaitswarm/experiment/validate.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "cli/compare_workers.hpp"
+#include "gaitswarm/experiment/protocol_jobs.hpp"
 #include "gaitswarm/common/run_files.hpp"
 #include "gaitswarm/common/config.hpp"
 #include "gaitswarm/common/error.hpp"
@@ -19,7 +19,7 @@
 #include "gaitswarm/walk_engine/parameter_files.hpp"
 #include "gaitswarm/walk_engine/parameters.hpp"
 
-namespace gaitswarm::cli {
+namespace gaitswarm::experiment {
 
 namespace fs = std::filesystem;
 namespace we = walk_engine;
@@ -149,7 +149,7 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
   pp.protocol = o.protocol;
   pp.trials = o.trials;
   pp.seed = o.seed;
-  const int angles = pp.protocol == fitness::Protocol::Straight ? 1 : static_cast<int>(pp.angles.size());
+  const int angles = static_cast<int>(fitness::protocol_angles(pp).size());
 
   // One protocol job per candidate, the same trial seeds for each (run_protocol_jobs seeds every
   // job from pp.seed, as `gaitswarm eval --seed` does), on o.workers own simulators; a simulator
@@ -240,4 +240,4 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
   return file;
 }
 
-}  // namespace gaitswarm::cli
+}  // namespace gaitswarm::experiment

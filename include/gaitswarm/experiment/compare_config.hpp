@@ -27,7 +27,7 @@
 
 #include "gaitswarm/optim/run_config.hpp"
 
-namespace gaitswarm::cli {
+namespace gaitswarm::experiment {
 
 struct CompareProtocol {
   int trials = 20;                           ///< per protocol and angle, [0, 100000]; 0 = no test
@@ -68,4 +68,4 @@ struct CompareConfig {
 CompareConfig load_compare_config(const std::filesystem::path& file);
 CompareConfig parse_compare_config(const nlohmann::json& j, const std::string& source);
 
-}  // namespace gaitswarm::cli
+}  // namespace gaitswarm::experiment

@@ -7,7 +7,7 @@
 #include <chrono>
 #include <string>
 
-namespace gaitswarm::cli {
+namespace gaitswarm::experiment {
 
 /// Connects one NAO to 127.0.0.1:`agent_port` (retrying while the server starts, at most
 /// `timeout`, while process `pid` lives) and runs simspark::check_training_server on it. Throws
@@ -15,4 +15,4 @@ namespace gaitswarm::cli {
 /// ground truth, no sync mode).
 void wait_training_server(const std::string& name, pid_t pid, int agent_port, std::chrono::seconds timeout);
 
-}  // namespace gaitswarm::cli
+}  // namespace gaitswarm::experiment

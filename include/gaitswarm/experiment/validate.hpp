@@ -15,7 +15,7 @@
 
 #include "gaitswarm/fitness/protocol.hpp"
 
-namespace gaitswarm::cli {
+namespace gaitswarm::experiment {
 
 struct ValidateOptions {
   int candidates = 12;   ///< distinct parameter vectors, best training fitness first
@@ -45,4 +45,4 @@ ValidateOptions parse_validate_options(const nlohmann::json& j, const std::strin
 /// Throws std::runtime_error if no candidate can be evaluated.
 std::filesystem::path validate_stage(const std::filesystem::path& stage_dir, const ValidateOptions& o);
 
-}  // namespace gaitswarm::cli
+}  // namespace gaitswarm::experiment

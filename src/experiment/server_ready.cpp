@@ -1,4 +1,4 @@
-#include "cli/server_ready.hpp"
+#include "gaitswarm/experiment/server_ready.hpp"
 
 #include <sys/wait.h>
 
@@ -8,7 +8,7 @@
 #include "gaitswarm/simspark/connection.hpp"
 #include "gaitswarm/simspark/server_check.hpp"
 
-namespace gaitswarm::cli {
+namespace gaitswarm::experiment {
 
 void wait_training_server(const std::string& name, pid_t pid, int agent_port, std::chrono::seconds timeout) {
   using Clock = std::chrono::steady_clock;
@@ -40,4 +40,4 @@ void wait_training_server(const std::string& name, pid_t pid, int agent_port, st
                            std::to_string(timeout.count()) + " s (" + last + ")");
 }
 
-}  // namespace gaitswarm::cli
+}  // namespace gaitswarm::experiment

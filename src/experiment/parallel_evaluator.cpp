@@ -1,4 +1,4 @@
-#include "cli/compare_workers.hpp"
+#include "gaitswarm/experiment/parallel_evaluator.hpp"
 
 #include <chrono>
 #include <exception>
@@ -9,10 +9,10 @@
 #include "gaitswarm/common/log.hpp"
 #include "gaitswarm/common/rng.hpp"
 #include "gaitswarm/fitness/backend.hpp"
-#include "gaitswarm/fitness/config.hpp"
+#include "gaitswarm/experiment/own_simulator.hpp"
 #include "gaitswarm/fitness/episode.hpp"
 
-namespace gaitswarm::cli {
+namespace gaitswarm::experiment {
 
 struct ParallelEvaluator::Worker {
   int index = 0;
@@ -132,95 +132,4 @@ std::vector<double> ParallelEvaluator::evaluate(std::span<const optim::Point> ba
   return costs;
 }
 
-namespace {
-
-fitness::RunnerOptions runner_options(const fitness::FitnessConfig& fc, int robot_type, const OwnSimulator& sim,
-                                      const std::optional<fitness::GaitSwitch>& gait_switch) {
-  fitness::RunnerOptions ro =
-      fitness::make_runner_options(fc, robot_type, "127.0.0.1", sim.agent_port(), sim.monitor_port());
-  if (gait_switch) ro.gait_switch = gait_switch;
-  return ro;
-}
-
-}  // namespace
-
-void run_protocol_jobs(std::vector<ProtocolJob>& jobs, const std::string& fitness_file, const std::string& physics,
-                       int workers, const std::atomic<bool>& stop, const std::function<void(int, int)>& progress,
-                       const std::optional<fitness::GaitSwitch>& gait_switch) {
-  if (jobs.empty()) return;
-  auto log = logger("compare");
-  const fitness::FitnessConfig fc = fitness::load_fitness_config(fitness_file);
-  int total = 0;
-  for (const auto& j : jobs)
-    total += j.params.trials * (j.params.protocol == fitness::Protocol::Straight ? 1 : static_cast<int>(j.params.angles.size()));
-  std::atomic<int> done{0};
-  std::atomic<std::size_t> next{0};
-  std::atomic<int> running{0};
-
-  auto work = [&](int index) {
-    std::unique_ptr<OwnSimulator> sim;
-    std::unique_ptr<fitness::EpisodeRunner> runner;
-    auto restart = [&]() -> bool {
-      runner.reset();
-      sim.reset();
-      try {
-        sim = std::make_unique<OwnSimulator>(physics);
-        runner = std::make_unique<fitness::EpisodeRunner>(runner_options(fc, jobs.front().walk.robot_type, *sim, gait_switch));
-        if (auto err = runner->connect()) {
-          log->error("test worker {}: cannot connect: {}", index, err->message);
-          return false;
-        }
-        return true;
-      } catch (const std::exception& e) {
-        log->error("test worker {}: cannot start a simulator: {}", index, e.what());
-        return false;
-      }
-    };
-    if (!restart()) return;
-    while (!stop) {
-      const std::size_t ji = next++;
-      if (ji >= jobs.size()) return;
-      ProtocolJob& job = jobs[ji];
-      const auto& pp = job.params;
-      const std::vector<double> angles = pp.protocol == fitness::Protocol::Straight ? std::vector<double>{0.0} : pp.angles;
-      Rng seeds(pp.seed);  // the same trial seeds as `gaitswarm eval --seed`
-      for (const double angle : angles) {
-        for (int i = 0; i < pp.trials && !stop; ++i) {
-          fitness::TrialRecord rec;
-          rec.index = i;
-          rec.angle = angle;
-          rec.seed = seeds.split();
-          rec.outcome = runner->run(job.walk, fitness::protocol_goal(pp, angle), fitness::protocol_start(pp), rec.seed);
-          const bool lost = !rec.outcome.ok() && (rec.outcome.error->kind == fitness::EpisodeErrorKind::Connection ||
-                                                  rec.outcome.error->kind == fitness::EpisodeErrorKind::Timeout);
-          if (!rec.outcome.ok()) log->warn("test {} trial {}: {}", job.label, i, rec.outcome.error->message);
-          job.records.push_back(std::move(rec));
-          ++done;
-          if (lost && !stop && !restart()) return;
-        }
-      }
-      job.complete = !stop;
-    }
-  };
-  const int n = std::max(1, std::min<int>(workers, static_cast<int>(jobs.size())));
-  {
-    std::vector<std::jthread> threads;
-    running = n;
-    for (int i = 0; i < n; ++i)
-      threads.emplace_back([&work, &running, i] {
-        work(i);
-        --running;
-      });
-    int last = -1;
-    while (running > 0) {
-      if (const int d = done.load(); d != last) {
-        last = d;
-        progress(d, total);
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));  // progress display period
-    }
-  }
-  progress(done.load(), total);
-}
-
-}  // namespace gaitswarm::cli
+}  // namespace gaitswarm::experiment

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-namespace gaitswarm::cli {
+namespace gaitswarm::experiment {
 
 class OwnSimulator {
  public:
@@ -30,4 +30,4 @@ class OwnSimulator {
   int agent_port_ = 0, monitor_port_ = 0;
 };
 
-}  // namespace gaitswarm::cli
+}  // namespace gaitswarm::experiment
