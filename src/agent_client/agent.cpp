@@ -43,10 +43,26 @@ std::optional<std::string> check_state(const pso::Particle& p, std::size_t slot,
   if (p.pbest_cost < pso::kUnevaluated && !box.contains(p.pbest)) return "its pbest is outside the search box";
   return std::nullopt;
 }
+/// The report of an evaluated particle (its position is the one evaluated); non-finite metrics
+/// are left out.
+net::Report evaluated_report(std::uint64_t iteration, int slot, const pso::Particle& p, const Evaluation& e, double seconds) {
+  net::Report r;
+  r.iteration = iteration;
+  r.particle = slot;
+  r.position = p.position;
+  r.cost = e.cost;
+  r.evaluated = true;
+  for (auto& [k, v] : e.metrics)
+    if (std::isfinite(v)) r.metrics.emplace(k, v);
+  r.eval_seconds = seconds;
+  r.state = p;
+  return r;
+}
+
 }  // namespace
 
 Agent::Agent(asio::io_context& io, AgentOptions options, net::Token token)
-    : io_(io), opt_(std::move(options)), token_(std::move(token)), retry_timer_(io),
+    : io_(io), opt_(std::move(options)), token_(std::move(token)), retry_(io, std::chrono::milliseconds(1000)),
       alive_(std::make_shared<bool>(true)) {
   if (!opt_.inline_evaluation) worker_ = std::make_unique<asio::thread_pool>(1);
 }
@@ -58,7 +74,7 @@ Agent::~Agent() {
 
 void Agent::start(std::function<void(int)> on_finished) {
   on_finished_ = std::move(on_finished);
-  retry_deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt_.retry_s));
+  retry_.open_window(opt_.retry_s);
   connect();
 }
 
@@ -67,7 +83,7 @@ void Agent::stop() { finish(0); }
 void Agent::finish(int code) {
   if (finished_) return;
   finished_ = true;
-  retry_timer_.cancel();
+  retry_.cancel();
   if (session_) session_->close_after_flush();
   session_.reset();
   if (on_finished_) on_finished_(code);
@@ -85,7 +101,7 @@ void Agent::connect() {
     s->start(
         [this, alive] {
           if (!*alive) return;
-          backoff_ = std::chrono::milliseconds(50);
+          retry_.connected();
           logger("agent")->debug("connected to swap {}:{}", opt_.swap_host, opt_.swap_port);
         },
         [this, alive](const net::Envelope& e) { return *alive ? on_message(e) : std::error_code{}; },
@@ -94,8 +110,7 @@ void Agent::connect() {
           if (session_.get() == raw) session_.reset();
           logger("agent")->info("swap connection closed: {} {}", ec2.message(), detail);
           // A fresh retry window starts when an established session is lost.
-          const double window = config_ ? config_->distributed.retry_s : opt_.retry_s;
-          retry_deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(window));
+          retry_.open_window(config_ ? config_->distributed.retry_s : opt_.retry_s);
           schedule_reconnect();
         });
   });
@@ -103,16 +118,13 @@ void Agent::connect() {
 
 void Agent::schedule_reconnect() {
   if (finished_) return;
-  if (Clock::now() > retry_deadline_) {
-    logger("agent")->error("swap {}:{} unreachable, giving up", opt_.swap_host, opt_.swap_port);
-    return finish(1);
-  }
-  retry_timer_.expires_after(backoff_);
-  backoff_ = std::min(backoff_ * 2, std::chrono::milliseconds(1000));
   auto alive = alive_;
-  retry_timer_.async_wait([this, alive](boost::system::error_code ec) {
-    if (!ec && *alive) connect();
-  });
+  if (!retry_.schedule([this, alive] {
+        if (*alive) connect();
+      })) {
+    logger("agent")->error("swap {}:{} unreachable, giving up", opt_.swap_host, opt_.swap_port);
+    finish(1);
+  }
 }
 
 std::error_code Agent::on_message(const net::Envelope& e) {
@@ -293,17 +305,7 @@ void Agent::evaluate_borrowed(std::shared_ptr<pso::Particle> p, std::uint64_t it
         if (!std::isfinite(e.cost)) e.cost = std::numeric_limits<double>::max();
         pso::report_cost(*p, e.cost);
         ++evaluations_;
-        net::Report r;
-        r.iteration = iteration;
-        r.particle = static_cast<int>(p->slot);
-        r.position = p->position;
-        r.cost = e.cost;
-        r.evaluated = true;
-        for (auto& [k, v] : e.metrics)
-          if (std::isfinite(v)) r.metrics.emplace(k, v);
-        r.eval_seconds = secs;
-        r.state = *p;
-        send_report(r);
+        send_report(evaluated_report(iteration, static_cast<int>(p->slot), *p, e, secs));
       });
     } catch (const std::exception& ex) {
       const std::string what = ex.what();
@@ -407,16 +409,7 @@ void Agent::finish_evaluation(std::uint64_t iteration, std::uint64_t epoch, cons
   }
   pso::report_cost(*particle_, e.cost);
   ++evaluations_;
-  net::Report r;
-  r.iteration = iteration;
-  r.particle = slot_;
-  r.position = x;
-  r.cost = e.cost;
-  r.evaluated = true;
-  for (auto& [k, v] : e.metrics)
-    if (std::isfinite(v)) r.metrics.emplace(k, v);
-  r.eval_seconds = seconds;
-  r.state = *particle_;
+  const net::Report r = evaluated_report(iteration, slot_, *particle_, e, seconds);
   pending_ = r;
   send_report(r);
   run_deferred_pool();

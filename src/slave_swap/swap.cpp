@@ -21,9 +21,6 @@ double unix_time() {
 }
 net::PoolEntry to_wire(const pso::PbestEntry& e) { return {e.position, e.cost, e.origin}; }
 pso::PbestEntry from_wire(const net::PoolEntry& e) { return {e.position, e.cost, e.origin}; }
-Clock::time_point deadline_after(double s) {
-  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
-}
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // Straggler deadline (docs/training.md, "Stragglers").
@@ -36,7 +33,7 @@ constexpr auto kStragglerTick = std::chrono::milliseconds(20);
 }  // namespace
 
 SwapDaemon::SwapDaemon(asio::io_context& io, SwapOptions options, net::Token token)
-    : io_(io), opt_(std::move(options)), token_(std::move(token)), retry_timer_(io), straggler_timer_(io),
+    : io_(io), opt_(std::move(options)), token_(std::move(token)), retry_(io, std::chrono::milliseconds(500)), straggler_timer_(io),
       alive_(std::make_shared<bool>(true)) {
   const std::string g = std::to_string(opt_.group);
   checkpoint_file_ = opt_.state_dir / ("swap_g" + g + ".json");
@@ -52,7 +49,7 @@ void SwapDaemon::start(std::function<void(int)> on_finished) {
   std::filesystem::create_directories(opt_.state_dir);
   if (opt_.resume && std::filesystem::exists(checkpoint_file_)) load_checkpoint();
   if (!run_id_.empty()) listen(run_id_);
-  retry_deadline_ = deadline_after(opt_.retry_s);
+  retry_.open_window(opt_.retry_s);
   connect_master();
   schedule_straggler_check();
 }
@@ -62,17 +59,17 @@ void SwapDaemon::stop() { finish(0); }
 void SwapDaemon::finish(int code) {
   if (finished_) return;
   finished_ = true;
-  retry_timer_.cancel();
+  retry_.cancel();
   straggler_timer_.cancel();
   if (listener_) listener_->close();
-  for (auto* list : {&agents_, &waiting_}) {
-    for (auto& s : *list) {
-      if (s && !s->closed()) {
-        s->send(net::Stop{"run finished"});
-        s->close_after_flush();
-      }
+  auto stop_session = [](const std::shared_ptr<net::Session>& s) {
+    if (s && !s->closed()) {
+      s->send(net::Stop{"run finished"});
+      s->close_after_flush();
     }
-  }
+  };
+  for (auto& slot : slots_) stop_session(slot.agent);
+  for (auto& s : waiting_) stop_session(s);
   if (master_) master_->close_after_flush();
   log()->info("group {}: finished after {} iterations, {} evaluations, {} particles continued by another agent",
               opt_.group, iteration_, evaluations_, takeovers_);
@@ -93,7 +90,7 @@ void SwapDaemon::connect_master() {
     s->start(
         [this, alive, raw = s.get()] {
           if (!*alive) return;
-          backoff_ = std::chrono::milliseconds(50);
+          retry_.connected();
           if (run_id_.empty()) run_id_ = raw->run_id();
           if (!listener_) listen(run_id_);
           log()->info("group {}: connected to master, run {}", opt_.group, run_id_);
@@ -104,7 +101,7 @@ void SwapDaemon::connect_master() {
           if (!*alive || finished_) return;
           if (master_.get() == raw) master_.reset();
           log()->warn("group {}: master connection closed: {} {}", opt_.group, ec2.message(), detail);
-          retry_deadline_ = deadline_after(config_ ? config_->distributed.retry_s : opt_.retry_s);
+          retry_.open_window(config_ ? config_->distributed.retry_s : opt_.retry_s);
           schedule_reconnect();
         });
   });
@@ -112,16 +109,13 @@ void SwapDaemon::connect_master() {
 
 void SwapDaemon::schedule_reconnect() {
   if (finished_) return;
-  if (Clock::now() > retry_deadline_) {
-    log()->error("group {}: master unreachable, giving up", opt_.group);
-    return finish(1);
-  }
-  retry_timer_.expires_after(backoff_);
-  backoff_ = std::min(backoff_ * 2, std::chrono::milliseconds(500));
   auto alive = alive_;
-  retry_timer_.async_wait([this, alive](boost::system::error_code ec) {
-    if (!ec && *alive) connect_master();
-  });
+  if (!retry_.schedule([this, alive] {
+        if (*alive) connect_master();
+      })) {
+    log()->error("group {}: master unreachable, giving up", opt_.group);
+    finish(1);
+  }
 }
 
 std::error_code SwapDaemon::on_master_message(const net::Envelope& e) {
@@ -180,13 +174,7 @@ void SwapDaemon::configure(const net::Params& p) {
   seed_ = p.seed;
   const auto k = static_cast<std::size_t>(config_->agents_per_group());
   lp_.emplace(k);
-  states_.assign(k, json(nullptr));
-  reported_.assign(k, false);
-  agents_.assign(k, nullptr);
-  lent_to_.assign(k, {});
-  lent_at_.assign(k, std::nullopt);
-  taken_over_.assign(k, std::nullopt);
-  lent_iteration_.assign(k, std::nullopt);
+  slots_.assign(k, Slot{});
   iteration_started_ = Clock::now();
   iteration_ = 0;
   phase_ = Phase::evaluating;
@@ -220,8 +208,8 @@ void SwapDaemon::listen(const std::string& run_id) {
                  [this, alive, weak](std::error_code ec, const std::string& detail) {
                    if (!*alive) return;
                    auto sp = weak.lock();
-                   for (auto& a : agents_)
-                     if (a == sp) a.reset();
+                   for (auto& slot : slots_)
+                     if (slot.agent == sp) slot.agent.reset();
                    log()->info("group {}: agent left: {} {}", opt_.group, ec.message(), detail);
                  });
         waiting_.push_back(s);  // keeps it alive until it is given a slot
@@ -246,21 +234,21 @@ net::Params SwapDaemon::params_for(std::size_t slot) const {
   p.group = opt_.group;
   p.particle = static_cast<int>(slot);
   p.seed = gaitswarm::derive_seed(seed_, slot);
-  p.state = states_[slot];
+  p.state = slots_[slot].state;
   return p;
 }
 
 void SwapDaemon::assign_slot(const std::shared_ptr<net::Session>& s) {
   std::erase_if(waiting_, [](const auto& w) { return w->closed(); });
-  for (std::size_t i = 0; i < agents_.size(); ++i) {
-    if (agents_[i] && !agents_[i]->closed()) continue;
-    agents_[i] = s;
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    if (slots_[i].agent && !slots_[i].agent->closed()) continue;
+    slots_[i].agent = s;
     s->send(params_for(i));
-    if (!states_[i].is_null() && !reported_[i] && phase_ == Phase::evaluating && last_pool_) s->send(*last_pool_);
+    if (!slots_[i].state.is_null() && !slots_[i].reported && phase_ == Phase::evaluating && last_pool_) s->send(*last_pool_);
     log()->info("group {}: agent {} has slot {}", opt_.group, s->peer().address, i);
     return;
   }
-  log()->warn("group {}: all {} slots taken, refusing {}", opt_.group, agents_.size(), s->peer().address);
+  log()->warn("group {}: all {} slots taken, refusing {}", opt_.group, slots_.size(), s->peer().address);
   s->send(net::Stop{"group full"});
   s->close_after_flush();
 }
@@ -277,22 +265,22 @@ std::error_code SwapDaemon::on_agent_message(const std::shared_ptr<net::Session>
                 s->peer().address, why);
     return ec;
   };
-  if (std::find(agents_.begin(), agents_.end(), s) == agents_.end())
+  if (std::none_of(slots_.begin(), slots_.end(), [&](const Slot& x) { return x.agent == s; }))
     return refuse("the agent holds no slot", net::Errc::unexpected_message);
-  if (r.particle < 0 || static_cast<std::size_t>(r.particle) >= agents_.size())
+  if (r.particle < 0 || static_cast<std::size_t>(r.particle) >= slots_.size())
     return refuse("particle " + std::to_string(r.particle) + " is not in the group");
   const auto slot = static_cast<std::size_t>(r.particle);
-  const bool owner = agents_[slot] == s;
-  const bool helper = std::any_of(lent_to_[slot].begin(), lent_to_[slot].end(),
+  const bool owner = slots_[slot].agent == s;
+  const bool helper = std::any_of(slots_[slot].lent_to.begin(), slots_[slot].lent_to.end(),
                                   [&](const auto& w) { return w.lock() == s; });
-  if (phase_ != Phase::evaluating || r.iteration != iteration_ || reported_[slot]) {
+  if (phase_ != Phase::evaluating || r.iteration != iteration_ || slots_[slot].reported) {
     // A report for a particle that is not the sender's and was never handed to anyone in that
     // iteration is a lie, not a late helper.
-    if (!owner && !helper && lent_iteration_[slot] != r.iteration)
+    if (!owner && !helper && slots_[slot].lent_iteration != r.iteration)
       return refuse("it is for particle " + std::to_string(slot) + ", which was not handed to it",
                     net::Errc::unexpected_message);
     if (r.iteration <= iteration_) {  // a re-send after a reconnect, or the loser of a takeover
-      if (taken_over_[slot] == r.iteration)
+      if (slots_[slot].taken_over == r.iteration)
         log()->warn("group {}: late report of particle {} iteration {} from {} ignored (already continued)",
                     opt_.group, slot, r.iteration, s->peer().address);
       return {};
@@ -332,9 +320,9 @@ std::error_code SwapDaemon::on_agent_message(const std::shared_ptr<net::Session>
 
 void SwapDaemon::apply_report(std::size_t slot, const json& line, bool journal) {
   if (journal) journal_->append(line);  // write-ahead: the evaluation is durable before it is used
-  states_[slot] = line.at("state");
-  lp_->update(slot, states_[slot].get<pso::Particle>().pbest_entry());
-  reported_[slot] = true;
+  slots_[slot].state = line.at("state");
+  lp_->update(slot, slots_[slot].state.get<pso::Particle>().pbest_entry());
+  slots_[slot].reported = true;
   if (line.at("evaluated").get<bool>()) {
     ++evaluations_;
     eval_times_.push_back(line.at("eval_seconds").get<double>());
@@ -342,19 +330,17 @@ void SwapDaemon::apply_report(std::size_t slot, const json& line, bool journal) 
   }
   if (line.value("takeover", false)) {
     ++takeovers_;
-    taken_over_[slot] = line.at("iteration").get<std::uint64_t>();
+    slots_[slot].taken_over = line.at("iteration").get<std::uint64_t>();
     // Resynchronise the late owner before it sees the next pool: it drops its stale work and
     // continues from this state, so the particle is never advanced twice or from an old state.
-    if (agents_[slot] && agents_[slot]->ready()) agents_[slot]->send(params_for(slot));
+    if (slots_[slot].agent && slots_[slot].agent->ready()) slots_[slot].agent->send(params_for(slot));
   }
-  if (std::all_of(reported_.begin(), reported_.end(), [](bool b) { return b; })) complete_iteration();
+  if (all_reported()) complete_iteration();
 }
 
 void SwapDaemon::complete_iteration() {
   ++iteration_;
-  std::fill(reported_.begin(), reported_.end(), false);
-  for (auto& l : lent_to_) l.clear();
-  std::fill(lent_at_.begin(), lent_at_.end(), std::nullopt);
+  clear_iteration();
   const auto d = static_cast<std::int64_t>(iteration_);
   if (pso::is_exchange_iteration(d, config_->exchange_period())) {
     net::Lbest l;
@@ -381,8 +367,8 @@ void SwapDaemon::begin_iteration() {
   phase_ = Phase::evaluating;
   iteration_started_ = Clock::now();
   checkpoint();
-  for (auto& a : agents_)
-    if (a && a->ready()) a->send(pool);
+  for (auto& slot : slots_)
+    if (slot.agent && slot.agent->ready()) slot.agent->send(pool);
 }
 
 // ---- checkpoint ------------------------------------------------------------------------------
@@ -391,6 +377,12 @@ void SwapDaemon::checkpoint() {
   if (!config_) return;
   json lp;
   pso::to_json(lp, *lp_);
+  std::vector<json> states;
+  std::vector<bool> reported;
+  for (const auto& slot : slots_) {
+    states.push_back(slot.state);
+    reported.push_back(slot.reported);
+  }
   json j = {{"version", 1},
             {"run_id", run_id_},
             {"group", opt_.group},
@@ -399,10 +391,10 @@ void SwapDaemon::checkpoint() {
             {"pending_lbest", pending_lbest_ ? json(*pending_lbest_) : json(nullptr)},
             {"last_pool", last_pool_ ? json(*last_pool_) : json(nullptr)},
             {"lp", lp},
-            {"states", states_},
-            // Slots of the iteration in progress whose reports are in states_, lp and
+            {"states", states},
+            // Slots of the iteration in progress whose reports are in states, lp and
             // evaluations already (a stop from the master mid-iteration): not replayed on resume.
-            {"reported", reported_},
+            {"reported", reported},
             {"evaluations", evaluations_},
             {"config", params_config_},
             {"seed", seed_}};
@@ -418,7 +410,7 @@ void SwapDaemon::load_checkpoint() {
   box_ = problem_box(*config_);
   seed_ = j.at("seed").get<std::uint64_t>();
   lp_ = pso::local_pool_from_json(j.at("lp"));
-  states_ = j.at("states").get<std::vector<json>>();
+  const auto states = j.at("states").get<std::vector<json>>();
   iteration_ = j.at("iteration").get<std::uint64_t>();
   phase_ = j.at("phase").get<std::string>() == "evaluating" ? Phase::evaluating : Phase::awaiting_gbest;
   evaluations_ = j.at("evaluations").get<std::uint64_t>();
@@ -433,20 +425,20 @@ void SwapDaemon::load_checkpoint() {
     if (net::from_body(j.at("last_pool"), p, &detail)) throw std::runtime_error("checkpoint: " + detail);
     last_pool_ = p;
   }
-  const std::size_t k = states_.size();
-  reported_.assign(k, false);
+  const std::size_t k = states.size();
+  std::vector<bool> reported(k, false);
   if (const auto it = j.find("reported"); it != j.end()) {  // absent in checkpoints of older builds
-    reported_ = it->get<std::vector<bool>>();
-    const bool any = std::find(reported_.begin(), reported_.end(), true) != reported_.end();
-    if (reported_.size() != k || (any && phase_ != Phase::evaluating))
+    reported = it->get<std::vector<bool>>();
+    const bool any = std::find(reported.begin(), reported.end(), true) != reported.end();
+    if (reported.size() != k || (any && phase_ != Phase::evaluating))
       throw std::runtime_error(checkpoint_file_.string() + ": \"reported\" does not match the states");
   }
-  const auto in_checkpoint = static_cast<std::size_t>(std::count(reported_.begin(), reported_.end(), true));
-  agents_.assign(k, nullptr);
-  lent_to_.assign(k, {});
-  lent_at_.assign(k, std::nullopt);
-  taken_over_.assign(k, std::nullopt);
-  lent_iteration_.assign(k, std::nullopt);
+  const auto in_checkpoint = static_cast<std::size_t>(std::count(reported.begin(), reported.end(), true));
+  slots_.assign(k, Slot{});
+  for (std::size_t i = 0; i < k; ++i) {
+    slots_[i].state = states[i];
+    slots_[i].reported = reported[i];
+  }
   iteration_started_ = Clock::now();
   // Reports journaled after the checkpoint belong to the iteration in progress: re-apply the
   // ones the checkpoint does not hold yet (each evaluation is counted exactly once).
@@ -455,7 +447,7 @@ void SwapDaemon::load_checkpoint() {
     if (phase_ != Phase::evaluating) break;
     const auto it = line.at("iteration").get<std::uint64_t>();
     const auto slot = line.at("particle").get<std::size_t>();
-    if (it != iteration_ || slot >= k || reported_[slot]) continue;
+    if (it != iteration_ || slot >= k || slots_[slot].reported) continue;
     apply_report(slot, line, false);
     ++replayed;
   }
@@ -483,6 +475,18 @@ std::optional<pso::SearchBox> SwapDaemon::problem_box(const problem::TrainConfig
   return std::nullopt;
 }
 
+void SwapDaemon::clear_iteration() {
+  for (auto& slot : slots_) {
+    slot.reported = false;
+    slot.lent_to.clear();
+    slot.lent_at.reset();
+  }
+}
+
+bool SwapDaemon::all_reported() const {
+  return std::all_of(slots_.begin(), slots_.end(), [](const Slot& x) { return x.reported; });
+}
+
 std::size_t SwapDaemon::dimension() const {
   if (box_) return box_->dimension();
   for (const auto& e : lp_->entries())
@@ -492,36 +496,36 @@ std::size_t SwapDaemon::dimension() const {
 
 double SwapDaemon::straggler_deadline_s() const {
   if (config_->distributed.straggler_deadline_s > 0.0) return config_->distributed.straggler_deadline_s;
-  if (eval_times_.size() < reported_.size()) return kAutoBeforeMeasured;
+  if (eval_times_.size() < slots_.size()) return kAutoBeforeMeasured;
   std::vector<double> t(eval_times_.begin(), eval_times_.end());
   std::nth_element(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(t.size() / 2), t.end());
   return std::max(kAutoMinimum, kAutoFactor * t[t.size() / 2]);
 }
 
 std::optional<std::size_t> SwapDaemon::free_helper() const {
-  for (std::size_t j = 0; j < agents_.size(); ++j) {
-    if (!reported_[j] || !agents_[j] || !agents_[j]->ready()) continue;
+  for (std::size_t j = 0; j < slots_.size(); ++j) {
+    if (!slots_[j].reported || !slots_[j].agent || !slots_[j].agent->ready()) continue;
     bool busy = false;  // still evaluating a particle it was handed (and that is still missing)
-    for (std::size_t i = 0; i < agents_.size() && !busy; ++i)
-      if (!reported_[i] && !lent_to_[i].empty() && lent_to_[i].back().lock() == agents_[j]) busy = true;
+    for (std::size_t i = 0; i < slots_.size() && !busy; ++i)
+      if (!slots_[i].reported && !slots_[i].lent_to.empty() && slots_[i].lent_to.back().lock() == slots_[j].agent) busy = true;
     if (!busy) return j;
   }
   return std::nullopt;
 }
 
 void SwapDaemon::check_stragglers() {
-  if (!config_ || phase_ != Phase::evaluating || reported_.size() < 2) return;
+  if (!config_ || phase_ != Phase::evaluating || slots_.size() < 2) return;
   if (iteration_ > 0 && (!last_pool_ || last_pool_->iteration != iteration_)) return;
   const double deadline = straggler_deadline_s();
   const double waited = seconds_since(iteration_started_);
-  for (std::size_t i = 0; i < agents_.size(); ++i) {
-    if (reported_[i]) continue;
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    if (slots_[i].reported) continue;
     // A slot without an agent is handed on after a short grace, except at iteration 0, where
     // agents are still starting up.
-    const bool vacant = (!agents_[i] || !agents_[i]->ready()) && iteration_ > 0;
+    const bool vacant = (!slots_[i].agent || !slots_[i].agent->ready()) && iteration_ > 0;
     if (waited < (vacant ? std::min(kVacantGrace, deadline) : deadline)) continue;
     // Already handed on, and that agent is alive and not overdue itself: let it finish.
-    if (lent_at_[i] && !lent_to_[i].empty() && lent_to_[i].back().lock() && seconds_since(*lent_at_[i]) < deadline)
+    if (slots_[i].lent_at && !slots_[i].lent_to.empty() && slots_[i].lent_to.back().lock() && seconds_since(*slots_[i].lent_at) < deadline)
       continue;
     const auto j = free_helper();
     if (!j) return;  // everybody busy: next tick
@@ -529,16 +533,16 @@ void SwapDaemon::check_stragglers() {
     t.iteration = iteration_;
     t.particle = static_cast<int>(i);
     t.seed = gaitswarm::derive_seed(seed_, i);
-    t.state = states_[i];
+    t.state = slots_[i].state;
     if (iteration_ > 0) t.pool = last_pool_->members;
-    agents_[*j]->send(t);
-    lent_to_[i].push_back(agents_[*j]);
-    lent_at_[i] = Clock::now();
-    lent_iteration_[i] = iteration_;
+    slots_[*j].agent->send(t);
+    slots_[i].lent_to.push_back(slots_[*j].agent);
+    slots_[i].lent_at = Clock::now();
+    slots_[i].lent_iteration = iteration_;
     log()->warn("group {}: particle {} overdue in iteration {} ({:.2f} s, deadline {:.2f} s, agent {}); "
                 "handed to {} (particle {})",
                 opt_.group, i, iteration_, waited, vacant ? std::min(kVacantGrace, deadline) : deadline,
-                agents_[i] && agents_[i]->ready() ? agents_[i]->peer().address : "gone", agents_[*j]->peer().address, *j);
+                slots_[i].agent && slots_[i].agent->ready() ? slots_[i].agent->peer().address : "gone", slots_[*j].agent->peer().address, *j);
   }
 }
 

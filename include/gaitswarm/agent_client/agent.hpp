@@ -21,6 +21,7 @@
 
 #include "gaitswarm/agent_client/fitness_backend.hpp"
 #include "gaitswarm/problem/train_config.hpp"
+#include "gaitswarm/net/reconnect.hpp"
 #include "gaitswarm/net/session.hpp"
 #include "gaitswarm/pso/particle.hpp"
 
@@ -89,9 +90,7 @@ class Agent {
   net::asio::io_context& io_;
   AgentOptions opt_;
   net::Token token_;
-  net::asio::steady_timer retry_timer_;
-  std::chrono::steady_clock::time_point retry_deadline_;
-  std::chrono::milliseconds backoff_{50};
+  net::Reconnect retry_;  // towards the swap: backoff up to 1 s
   std::shared_ptr<net::Session> session_;
   std::optional<problem::TrainConfig> config_;
   std::unique_ptr<FitnessBackend> backend_;

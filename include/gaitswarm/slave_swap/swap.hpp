@@ -29,6 +29,7 @@
 #include "gaitswarm/common/run_files.hpp"
 #include "gaitswarm/problem/problem.hpp"
 #include "gaitswarm/problem/train_config.hpp"
+#include "gaitswarm/net/reconnect.hpp"
 #include "gaitswarm/net/session.hpp"
 #include "gaitswarm/pso/pools.hpp"
 
@@ -103,33 +104,38 @@ class SwapDaemon {
   SwapOptions opt_;
   net::Token token_;
   std::filesystem::path checkpoint_file_, journal_file_;
-  net::asio::steady_timer retry_timer_;
-  std::chrono::steady_clock::time_point retry_deadline_;
-  std::chrono::milliseconds backoff_{50};
+  net::Reconnect retry_;  // towards the master: backoff up to 0.5 s
   std::shared_ptr<net::Session> master_;
   std::unique_ptr<net::Listener> listener_;
   std::vector<std::shared_ptr<net::Session>> waiting_;  // agents connected before params
-  std::vector<std::shared_ptr<net::Session>> agents_;   // by slot
+  /// One particle's slot: its agent, state and progress in the iteration in progress.
+  struct Slot {
+    std::shared_ptr<net::Session> agent;  ///< the agent that owns the slot (null: vacant)
+    nlohmann::json state = nullptr;        ///< particle state (null before its first report)
+    bool reported = false;                 ///< reported in the iteration in progress
+    /// The agents the particle was handed to this iteration (a report of it is accepted from
+    /// them), and the time of the last hand-over.
+    std::vector<std::weak_ptr<net::Session>> lent_to;
+    std::optional<std::chrono::steady_clock::time_point> lent_at;
+    std::optional<std::uint64_t> taken_over;      ///< last iteration continued by another agent
+    std::optional<std::uint64_t> lent_iteration;  ///< last iteration handed to another agent
+  };
+  /// A new iteration: no slot has reported or is lent.
+  void clear_iteration();
+  bool all_reported() const;
 
   std::string run_id_;
   std::optional<problem::TrainConfig> config_;
   nlohmann::json params_config_;
   std::uint64_t seed_ = 0;
   std::optional<pso::LocalPool> lp_;
-  std::vector<nlohmann::json> states_;
-  std::vector<bool> reported_;
+  std::vector<Slot> slots_;
   std::uint64_t iteration_ = 0;
   Phase phase_ = Phase::evaluating;
   std::optional<net::Lbest> pending_lbest_;
   std::optional<net::Pool> last_pool_;
   net::asio::steady_timer straggler_timer_;
   std::chrono::steady_clock::time_point iteration_started_;
-  /// Per slot, for the iteration in progress: the agents it was handed to (a report of the
-  /// particle is accepted from them), and the time of the last hand-over.
-  std::vector<std::vector<std::weak_ptr<net::Session>>> lent_to_;
-  std::vector<std::optional<std::chrono::steady_clock::time_point>> lent_at_;
-  std::vector<std::optional<std::uint64_t>> taken_over_;  ///< last iteration continued by another agent
-  std::vector<std::optional<std::uint64_t>> lent_iteration_;  ///< last iteration handed to another agent
   std::deque<double> eval_times_;  ///< recent eval_seconds of the group (automatic deadline)
   std::uint64_t takeovers_ = 0;
   std::uint64_t evaluations_ = 0;
