@@ -133,6 +133,17 @@ struct EpisodeRunner::State {
   }
 
   bool cycle(const walk_engine::WalkRequest& request) { return receive() && act(request).has_value(); }
+
+  // One reset attempt: the stance, the trainer's move to `commanded` (team frame), the wake
+  // pulse, settling. Returns "" when the robot stands still where commanded, else why not;
+  // nullopt on a connection error (in `error`).
+  std::optional<std::string> reset_once(const Eigen::Vector3d& commanded);
+
+  // Walks toward `goal` from the reset pose `r.start` (straight line or targets), measuring
+  // into `r`, `zmp` and `shake` until the goal, a fall (stop_on_fall) or the time limit. False
+  // on a connection error (in `error`).
+  bool walk(const EpisodeGoal& goal, std::optional<TargetTask>& task, EpisodeResult& r, ZmpAccumulator& zmp,
+            ShakeAccumulator& shake);
 };
 
 RunnerOptions make_runner_options(const FitnessConfig& fitness, int robot_type, const std::string& host,
@@ -203,6 +214,140 @@ double standing_torso_height(const simspark::Perception& p, int type, double dro
 
 }  // namespace
 
+std::optional<std::string> EpisodeRunner::State::reset_once(const Eigen::Vector3d& commanded) {
+  const EpisodeParams& ep = cfg.episode;
+  const walk_engine::WalkRequest stand{};
+  // a) joints to the stance, wherever the robot is
+  for (int i = 0; i < std::max(1, cycles_for(ep.prepose_time)); ++i)
+    if (!cycle(stand)) return std::nullopt;
+  // b) trainer reset, sent before this frame's reply
+  if (!receive()) return std::nullopt;
+  const Eigen::Vector3d world = to_world(commanded, agent.side());
+  simspark::AgentMoveCommand move;
+  move.unum = agent.unum();
+  move.team = agent.side() == simspark::TeamSide::Right ? simspark::TeamWord::Right : simspark::TeamWord::Left;
+  move.pos = {world.x(), world.y(), standing_torso_height(frame, robot_type, ep.drop_height)};
+  move.yaw = world.z() - std::numbers::pi / 2;  // trainer yaw 0 faces +y
+  simspark::BallCommand ball;
+  ball.pos = ep.ball_park;
+  ball.vel = Eigen::Vector3d::Zero();
+  const std::vector<simspark::TrainerCommand> reset{simspark::TimeCommand{0.0}, ball,
+                                                    simspark::PlayModeCommand{simspark::PlayMode::PlayOn}, move};
+  if (const std::error_code ec = trainer.send(reset)) {
+    error = EpisodeError{EpisodeErrorKind::Connection, "monitor send: " + ec.message()};
+    return std::nullopt;
+  }
+  if (!act(stand)) return std::nullopt;
+  // c) wait until the new pose shows, then wake a frozen robot
+  bool moved = false;
+  for (int i = 0; i < kMoveWaitCycles && !moved; ++i) {
+    if (!receive()) return std::nullopt;
+    moved = head_z && pose && std::hypot(pose->x - commanded.x(), pose->y - commanded.y()) <= ep.reset_tolerance_xy;
+    if (moved) {
+      wake = ep.wake_velocity;
+      tilt.reset();
+      heading.reset(raw_yaw);  // the move is a jump, not a turn
+      pose->yaw = raw_yaw;
+    }
+    if (!act(stand)) return std::nullopt;
+  }
+  if (!moved) return "the move command did not show in mypos within " + std::to_string(kMoveWaitCycles) + " cycles";
+  wake = -ep.wake_velocity;  // undo the pulse
+  // d) settle and check
+  FallDetector fall(cfg.fall);
+  const int settle = std::max(3, cycles_for(ep.settle_time));
+  for (int i = 0; i < settle; ++i) {
+    if (!receive()) return std::nullopt;
+    fall.update(i * kCycle, tilt.tilt(), head_z);
+    if (!act(stand)) return std::nullopt;
+  }
+  const auto& f = frame;
+  const bool feet = f.foot(simspark::FootSensor::LeftFoot).has_value() && f.foot(simspark::FootSensor::RightFoot).has_value();
+  const double gyro = f.gyro.value_or(Eigen::Vector3d::Zero()).norm();
+  const double dxy = std::hypot(pose->x - commanded.x(), pose->y - commanded.y());
+  const double dyaw = std::abs(wrap_angle(pose->yaw - commanded.z()));
+  if (fall.fallen()) return std::string("fell while settling");
+  if (!feet) return std::string("not standing on both feet after settling");
+  if (tilt.tilt() > ep.max_standing_tilt) return "torso tilt " + std::to_string(tilt.tilt()) + " rad after settling";
+  if (gyro > ep.still_gyro) return "not still after settling (gyro " + std::to_string(gyro) + " rad/s)";
+  if (dxy > ep.reset_tolerance_xy) return "position off by " + std::to_string(dxy) + " m";
+  if (dyaw > ep.reset_tolerance_yaw) return "heading off by " + std::to_string(dyaw) + " rad";
+  return std::string();
+}
+
+bool EpisodeRunner::State::walk(const EpisodeGoal& goal, std::optional<TargetTask>& task, EpisodeResult& r,
+                                ZmpAccumulator& zmp, ShakeAccumulator& shake) {
+  const walk_engine::WalkRequest stand{};
+  const Eigen::Vector2d p0(r.start.x, r.start.y);
+  const Eigen::Vector2d dir(std::cos(r.start.yaw), std::sin(r.start.yaw));
+  FallDetector fall(cfg.fall);
+  const int max_cycles = cycles_for(goal.time_limit);
+  double t = 0;
+  for (int k = 0; k < max_cycles; ++k) {
+    if (!receive()) return false;
+    t = (k + 1) * kCycle;
+    ++r.cycles;
+    zmp.add(measure_cop(contact_patches(frame, robot_type), cfg.zmp.min_force));
+    if (fall.update(t, tilt.tilt(), head_z) && !r.fell) {
+      r.fell = true;
+      r.fall_time = t;
+    }
+    const Eigen::Vector2d pos(pose->x, pose->y);
+    if (task && task->update(t, pos)) r.finished = true;
+    if (goal.kind == EpisodeGoal::Kind::Straight && (pos - p0).dot(dir) >= goal.distance) r.finished = true;
+    if (r.finished || (r.fell && cfg.fall.stop_on_fall)) {
+      // reply once more so that the next episode starts with receive()
+      if (!act(stand)) return false;
+      break;
+    }
+    const auto request = task ? steer(cfg.steering, *pose, task->current_target()) : steer_line(cfg.steering, *pose, r.start);
+    const auto out = act(request);
+    if (!out) return false;
+    if (out->event) {
+      r.x_f_planned.push_back(out->event->x_f);
+      const double xf = detail::measured_shake_offset(frame, robot_type, tilt.up()).x();
+      r.x_f.push_back(xf);
+      shake.add(xf);
+      r.switch_roll.push_back(tilt.roll());
+      r.switch_pitch.push_back(tilt.pitch());
+    }
+  }
+  r.time = t;
+  return true;
+}
+
+namespace {
+
+/// The episode's measures and fitness (F1 toward a distance, F2 through targets) once walked.
+void score(const FitnessConfig& cfg, const EpisodeGoal& goal, const std::optional<TargetTask>& task,
+           const ZmpAccumulator& zmp, const ShakeAccumulator& shake, EpisodeResult& r) {
+  const Eigen::Vector2d p0(r.start.x, r.start.y);
+  const Eigen::Vector2d dir(std::cos(r.start.yaw), std::sin(r.start.yaw));
+  const Eigen::Vector2d p1(r.end.x, r.end.y);
+  r.distance = (p1 - p0).norm();
+  r.progress = task ? task->progress() : (p1 - p0).dot(dir);
+  if (task) r.arrival_times = task->arrival_times();
+  r.speed = r.time > 0 ? (goal.kind == EpisodeGoal::Kind::Straight && r.finished ? goal.distance : r.progress) / r.time : 0.0;
+  r.zmp_mean_ratio = zmp.mean_ratio();
+  r.zmp_min_margin = zmp.min_margin();
+  r.zmp_mean_margin = zmp.mean_margin();
+  r.zmp_edge_share = zmp.edge_share();
+  const double f_falling = r.fell ? cfg.fall.penalty : 0.0;
+  if (task) {
+    r.terms = task->terms();
+    r.terms.f_falling = f_falling;
+    r.fitness = f2(r.terms);
+  } else {
+    r.terms.f_dis = distance_term(cfg.distance_weight, p0, p1, cfg.distance_mode, r.start.yaw);
+    r.terms.f_zmp = zmp.term();
+    r.terms.f_falling = f_falling;
+    r.terms.f_shake = shake.term();
+    r.fitness = f1(r.terms);
+  }
+}
+
+}  // namespace
+
 EpisodeOutcome EpisodeRunner::run(const walk_engine::WalkParameters& params, const EpisodeGoal& goal,
                                   const Eigen::Vector3d& start, std::uint64_t seed) {
   auto log = gaitswarm::logger("fitness");
@@ -213,72 +358,16 @@ EpisodeOutcome EpisodeRunner::run(const walk_engine::WalkParameters& params, con
   const Eigen::Vector3d commanded(start.x() + rng.uniform(-ep.jitter_xy, ep.jitter_xy),
                                   start.y() + rng.uniform(-ep.jitter_xy, ep.jitter_xy),
                                   wrap_angle(start.z() + rng.uniform(-ep.jitter_yaw, ep.jitter_yaw)));
-  const walk_engine::WalkRequest stand{};
 
   std::optional<State> st;
   int attempt = 0;
   std::string why;
   for (attempt = 1; attempt <= ep.reset_attempts; ++attempt) {
     st.emplace(agent_, trainer_, cfg, params, opt_.gait_switch);
-    // a) joints to the stance, wherever the robot is
-    for (int i = 0; i < std::max(1, cycles_for(ep.prepose_time)); ++i)
-      if (!st->cycle(stand)) return failure(st->error->kind, st->error->message);
-    // b) trainer reset, sent before this frame's reply
-    if (!st->receive()) return failure(st->error->kind, st->error->message);
-    const Eigen::Vector3d world = to_world(commanded, agent_.side());
-    simspark::AgentMoveCommand move;
-    move.unum = agent_.unum();
-    move.team = agent_.side() == simspark::TeamSide::Right ? simspark::TeamWord::Right : simspark::TeamWord::Left;
-    move.pos = {world.x(), world.y(), standing_torso_height(st->frame, params.robot_type, ep.drop_height)};
-    move.yaw = world.z() - std::numbers::pi / 2;  // trainer yaw 0 faces +y
-    simspark::BallCommand ball;
-    ball.pos = ep.ball_park;
-    ball.vel = Eigen::Vector3d::Zero();
-    const std::vector<simspark::TrainerCommand> reset{simspark::TimeCommand{0.0}, ball,
-                                                      simspark::PlayModeCommand{simspark::PlayMode::PlayOn}, move};
-    if (const std::error_code ec = trainer_.send(reset))
-      return failure(EpisodeErrorKind::Connection, "monitor send: " + ec.message());
-    if (!st->act(stand)) return failure(st->error->kind, st->error->message);
-    // c) wait until the new pose shows, then wake a frozen robot
-    bool moved = false;
-    for (int i = 0; i < kMoveWaitCycles && !moved; ++i) {
-      if (!st->receive()) return failure(st->error->kind, st->error->message);
-      moved = st->head_z && st->pose &&
-              std::hypot(st->pose->x - commanded.x(), st->pose->y - commanded.y()) <= ep.reset_tolerance_xy;
-      if (moved) {
-        st->wake = ep.wake_velocity;
-        st->tilt.reset();
-        st->heading.reset(st->raw_yaw);  // the move is a jump, not a turn
-        st->pose->yaw = st->raw_yaw;
-      }
-      if (!st->act(stand)) return failure(st->error->kind, st->error->message);
-    }
-    if (!moved) {
-      why = "the move command did not show in mypos within " + std::to_string(kMoveWaitCycles) + " cycles";
-      log->warn("reset attempt {} failed: {}", attempt, why);
-      continue;
-    }
-    st->wake = -ep.wake_velocity;  // undo the pulse
-    // d) settle and check
-    FallDetector fall(cfg.fall);
-    const int settle = std::max(3, cycles_for(ep.settle_time));
-    for (int i = 0; i < settle; ++i) {
-      if (!st->receive()) return failure(st->error->kind, st->error->message);
-      fall.update(i * kCycle, st->tilt.tilt(), st->head_z);
-      if (!st->act(stand)) return failure(st->error->kind, st->error->message);
-    }
-    const auto& f = st->frame;
-    const bool feet = f.foot(simspark::FootSensor::LeftFoot).has_value() && f.foot(simspark::FootSensor::RightFoot).has_value();
-    const double gyro = f.gyro.value_or(Eigen::Vector3d::Zero()).norm();
-    const double dxy = std::hypot(st->pose->x - commanded.x(), st->pose->y - commanded.y());
-    const double dyaw = std::abs(wrap_angle(st->pose->yaw - commanded.z()));
-    if (fall.fallen()) why = "fell while settling";
-    else if (!feet) why = "not standing on both feet after settling";
-    else if (st->tilt.tilt() > ep.max_standing_tilt) why = "torso tilt " + std::to_string(st->tilt.tilt()) + " rad after settling";
-    else if (gyro > ep.still_gyro) why = "not still after settling (gyro " + std::to_string(gyro) + " rad/s)";
-    else if (dxy > ep.reset_tolerance_xy) why = "position off by " + std::to_string(dxy) + " m";
-    else if (dyaw > ep.reset_tolerance_yaw) why = "heading off by " + std::to_string(dyaw) + " rad";
-    else break;
+    const auto outcome = st->reset_once(commanded);
+    if (!outcome) return failure(st->error->kind, st->error->message);
+    if (outcome->empty()) break;
+    why = *outcome;
     log->warn("reset attempt {} failed: {}", attempt, why);
   }
   if (attempt > ep.reset_attempts)
@@ -305,64 +394,12 @@ EpisodeOutcome EpisodeRunner::run(const walk_engine::WalkParameters& params, con
 
   ZmpAccumulator zmp(cfg.zmp);
   ShakeAccumulator shake(cfg.shake);
-  FallDetector fall(cfg.fall);
-  const int max_cycles = cycles_for(goal.time_limit);
-  double t = 0;
-  for (int k = 0; k < max_cycles; ++k) {
-    if (!s.receive()) return failure(s.error->kind, s.error->message);
-    t = (k + 1) * kCycle;
-    ++r.cycles;
-    zmp.add(measure_cop(contact_patches(s.frame, params.robot_type), cfg.zmp.min_force));
-    if (fall.update(t, s.tilt.tilt(), s.head_z) && !r.fell) {
-      r.fell = true;
-      r.fall_time = t;
-    }
-    const Eigen::Vector2d pos(s.pose->x, s.pose->y);
-    if (task && task->update(t, pos)) r.finished = true;
-    if (goal.kind == EpisodeGoal::Kind::Straight && (pos - p0).dot(dir) >= goal.distance) r.finished = true;
-    if (r.finished || (r.fell && cfg.fall.stop_on_fall)) {
-      // reply once more so that the next episode starts with receive()
-      if (!s.act(stand)) return failure(s.error->kind, s.error->message);
-      break;
-    }
-    const auto request = task ? steer(cfg.steering, *s.pose, task->current_target()) : steer_line(cfg.steering, *s.pose, r.start);
-    const auto out = s.act(request);
-    if (!out) return failure(s.error->kind, s.error->message);
-    if (out->event) {
-      r.x_f_planned.push_back(out->event->x_f);
-      const double xf = detail::measured_shake_offset(s.frame, params.robot_type, s.tilt.up()).x();
-      r.x_f.push_back(xf);
-      shake.add(xf);
-      r.switch_roll.push_back(s.tilt.roll());
-      r.switch_pitch.push_back(s.tilt.pitch());
-    }
-  }
-  r.time = t;
+  if (!s.walk(goal, task, r, zmp, shake)) return failure(s.error->kind, s.error->message);
   r.end = *s.pose;
   r.non_finite_commands = s.non_finite;
   r.gait_switches = s.switches;
   if (s.non_finite > 0) log->warn("walk engine produced {} non-finite joint velocities (sent as 0)", s.non_finite);
-  const Eigen::Vector2d p1(r.end.x, r.end.y);
-  r.distance = (p1 - p0).norm();
-  r.progress = task ? task->progress() : (p1 - p0).dot(dir);
-  if (task) r.arrival_times = task->arrival_times();
-  r.speed = r.time > 0 ? (goal.kind == EpisodeGoal::Kind::Straight && r.finished ? goal.distance : r.progress) / r.time : 0.0;
-  r.zmp_mean_ratio = zmp.mean_ratio();
-  r.zmp_min_margin = zmp.min_margin();
-  r.zmp_mean_margin = zmp.mean_margin();
-  r.zmp_edge_share = zmp.edge_share();
-  const double f_falling = r.fell ? cfg.fall.penalty : 0.0;
-  if (task) {
-    r.terms = task->terms();
-    r.terms.f_falling = f_falling;
-    r.fitness = f2(r.terms);
-  } else {
-    r.terms.f_dis = distance_term(cfg.distance_weight, p0, p1, cfg.distance_mode, r.start.yaw);
-    r.terms.f_zmp = zmp.term();
-    r.terms.f_falling = f_falling;
-    r.terms.f_shake = shake.term();
-    r.fitness = f1(r.terms);
-  }
+  score(cfg, goal, task, zmp, shake, r);
   EpisodeOutcome o;
   o.result = std::move(r);
   return o;

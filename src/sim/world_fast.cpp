@@ -206,11 +206,30 @@ void sole_ties(const std::vector<SoleOf>& in, Soles& soles, const FastParams& pr
 
 const FastBodyRef* ref_of(dBodyID b) { return b == nullptr ? nullptr : static_cast<const FastBodyRef*>(dBodyGetData(b)); }
 
-void step_island(Island& isl, const FastParams& prm, double world_cfm, double world_erp) {
-  const double h = prm.step;
+/// The rows of one contact: their first row, count and directions, and the trees of b1 and b2 in
+/// this island (null: static geometry).
+struct ContactRows {
+  FastContact* c;
+  int first;
+  int count;
+  Vector3d dir[3];
+  Work* work[2];
+};
+
+/// step_island's buffers, kept between steps so that a step allocates nothing.
+struct IslandScratch {
+  std::vector<SoleOf> soles;
+  std::vector<ContactRows> crow;
+  VectorXd lambda, qd, p;
+  MatrixXd hm;
+};
+thread_local IslandScratch t_island;
+
+/// The hinge rows of every tree of the island; sets each tree's column offset. Returns the row
+/// count of hinges and contacts and the column count, with `rows` sized for them.
+std::pair<int, int> hinge_rows_of(Island& isl, Rows& rows, const FastParams& prm, double world_cfm) {
   int cols = 0;
   int m = 0;
-  Rows& rows = t_rows;
   for (Work* w : isl.works) {
     w->offset = cols;
     cols += w->dof;
@@ -219,143 +238,144 @@ void step_island(Island& isl, const FastParams& prm, double world_cfm, double wo
   for (FastContact* c : isl.contacts) m += 1 + friction_rows(c->surface);
   rows.reset(m, cols);
   for (Work* w : isl.works) hinge_rows(*w, rows, prm, world_cfm, false);
-  const bool with_soles = prm.leg_compliance && prm.joint_sag && world_cfm > 0;
-  thread_local std::vector<SoleOf> sole_list;
-  sole_list.clear();
-  if (with_soles) t_soles.reset(m);
+  return {m, cols};
+}
 
-  struct ContactRows {
-    FastContact* c;
-    int first;
-    int count;
-    Vector3d dir[3];
-    Work* work[2];  // the trees of b1 and b2 in this island (null: static geometry)
+/// The held bodies' integration drift at contact point `p` (FastTree::drift_pos), to be taken back.
+Vector3d contact_drift(const Work* w1, const FastBodyRef* r1, const Work* w2, const FastBodyRef* r2, const Vector3d& p) {
+  Vector3d drift(0, 0, 0);
+  auto at_point = [&](const Work* w, const FastBodyRef* ref) -> Vector3d {
+    const auto i = static_cast<std::size_t>(ref->index);
+    return ref->tree->drift_pos[i] + ref->tree->drift_rot[i].cross(p - w->x[i]);
   };
-  thread_local std::vector<ContactRows> crow;
-  crow.clear();
-  for (FastContact* fc : isl.contacts) {
-    const dSurfaceParameters& s = fc->surface;
-    const Vector3d n = v3(fc->geom.normal);
-    const Vector3d p = v3(fc->geom.pos);
-    Vector3d t1, t2;
-    dVector3 nn{n.x(), n.y(), n.z(), 0}, a1, a2;
-    dPlaneSpace(nn, a1, a2);
-    t1 = v3(a1);
-    t2 = v3(a2);
-    const FastBodyRef* r1 = ref_of(fc->b1);
-    const FastBodyRef* r2 = ref_of(fc->b2);
-    Work* w1 = nullptr;
-    Work* w2 = nullptr;
-    for (Work* w : isl.works) {
-      if (r1 != nullptr && w->tree == r1->tree) w1 = w;
-      if (r2 != nullptr && w->tree == r2->tree) w2 = w;
-    }
-    // The held bodies' integration drift at this point (FastTree::drift_pos), to be taken back.
-    Vector3d drift(0, 0, 0);
-    if (prm.contact_drift) {
-      auto at_point = [&](const Work* w, const FastBodyRef* ref) -> Vector3d {
-        const auto i = static_cast<std::size_t>(ref->index);
-        return ref->tree->drift_pos[i] + ref->tree->drift_rot[i].cross(p - w->x[i]);
-      };
-      if (w1 != nullptr) drift += at_point(w1, r1);
-      if (w2 != nullptr) drift -= at_point(w2, r2);
-    }
-    ContactRows cr{fc, rows.m, 1 + friction_rows(s), {n, t1, t2}, {w1, w2}};
-    // The contact's rows touch the root coordinates and the hinges up the chain of each body.
-    auto add_chain = [&](const Work* w, int body) {
-      std::vector<int>& pc = rows.pattern.cols;
-      const auto first = static_cast<std::ptrdiff_t>(rows.pattern.col_begin.back());
-      auto add = [&](int col) {
-        if (std::find(pc.begin() + first, pc.end(), col) == pc.end()) pc.push_back(col);
-      };
-      for (int k = 0; k < 6; ++k) add(w->offset + k);
-      for (int i = body; i >= 1; i = w->tree->parent[static_cast<std::size_t>(i)]) add(w->offset + hinge_dof(i));
-    };
-    if (w1 != nullptr) add_chain(w1, r1->index);
-    if (w2 != nullptr) add_chain(w2, r2->index);
-    const double mu2 = (s.mode & dContactMu2) != 0 ? s.mu2 : s.mu;
-    Vector3d dirs[3] = {n, t1, t2};
-    int k = 0;
-    for (int d = 0; d < 3; ++d) {
-      if (d == 1 && !(s.mu > 0)) continue;
-      if (d == 2 && !(mu2 > 0)) continue;
-      const int r = rows.m++;
-      cr.dir[k++] = dirs[d];
-      if (w1 != nullptr) add_point_row(rows, r, *w1, r1->index, p, dirs[d], 1.0);
-      if (w2 != nullptr) add_point_row(rows, r, *w2, r2->index, p, dirs[d], -1.0);
-      if (d == 0) {
-        const double erp = (s.mode & dContactSoftERP) != 0 ? s.soft_erp : world_erp;
-        const double depth = std::max(fc->geom.depth - prm.surface_layer, 0.0);
-        double c = std::min(erp / h * depth, prm.max_correcting_vel);
-        if ((s.mode & dContactBounce) != 0 && s.bounce_vel >= 0) {
-          // outgoing velocity from the velocities at the start of the step
-          double outgoing = 0;
-          for (const Work* w : isl.works)
-            outgoing += rows.j.row(r).segment(w->offset, w->dof).dot(w->qd);
-          if (-outgoing > s.bounce_vel) c = std::max(c, s.bounce * -outgoing);
-        }
-        rows.c[r] = c - n.dot(drift) / h;
-        rows.cfm[r] = (s.mode & dContactSoftCFM) != 0 ? s.soft_cfm : world_cfm;
-        rows.lo[r] = 0;
-        rows.hi[r] = dInfinity;
-      } else {
-        rows.c[r] = -dirs[d].dot(drift) / h;
-        const bool slip = (s.mode & (d == 1 ? dContactSlip1 : dContactSlip2)) != 0;
-        rows.cfm[r] = slip ? (d == 1 ? s.slip1 : s.slip2) : world_cfm;
-        const double mu = d == 1 ? s.mu : mu2;
-        rows.lo[r] = -mu;
-        rows.hi[r] = mu;
-      }
-    }
-    rows.pattern.close_group(k);
-    if (with_soles && w1 != nullptr && w2 == nullptr && r1->index > 0) {
-      const int so = sole_of(sole_list, *w1, r1->index);
-      for (int q = 0; q < k; ++q) {
-        t_soles.of_row[static_cast<std::size_t>(cr.first + q)] = so;
-        t_soles.dir[static_cast<std::size_t>(cr.first + q)] = cr.dir[q];
-      }
-    }
-    crow.push_back(cr);
-  }
+  if (w1 != nullptr) drift += at_point(w1, r1);
+  if (w2 != nullptr) drift -= at_point(w2, r2);
+  return drift;
+}
 
-  thread_local VectorXd lambda, qd, p;
-  thread_local MatrixXd hm;
-  qd.resize(cols);
+/// The contact's rows touch the root coordinates and the hinges up the chain of `body`.
+void add_chain(Rows& rows, const Work* w, int body) {
+  std::vector<int>& pc = rows.pattern.cols;
+  const auto first = static_cast<std::ptrdiff_t>(rows.pattern.col_begin.back());
+  auto add = [&](int col) {
+    if (std::find(pc.begin() + first, pc.end(), col) == pc.end()) pc.push_back(col);
+  };
+  for (int k = 0; k < 6; ++k) add(w->offset + k);
+  for (int i = body; i >= 1; i = w->tree->parent[static_cast<std::size_t>(i)]) add(w->offset + hinge_dof(i));
+}
+
+/// Bounds, CFM and correction of contact row `r` in direction `d` (0 normal, 1-2 friction).
+void contact_row_terms(Rows& rows, int r, int d, const FastContact& fc, const Island& isl, const Vector3d& dir,
+                       const Vector3d& drift, double mu2, const FastParams& prm, double world_cfm, double world_erp) {
+  const dSurfaceParameters& s = fc.surface;
+  const double h = prm.step;
+  if (d == 0) {
+    const double erp = (s.mode & dContactSoftERP) != 0 ? s.soft_erp : world_erp;
+    const double depth = std::max(fc.geom.depth - prm.surface_layer, 0.0);
+    double c = std::min(erp / h * depth, prm.max_correcting_vel);
+    if ((s.mode & dContactBounce) != 0 && s.bounce_vel >= 0) {
+      // outgoing velocity from the velocities at the start of the step
+      double outgoing = 0;
+      for (const Work* w : isl.works)
+        outgoing += rows.j.row(r).segment(w->offset, w->dof).dot(w->qd);
+      if (-outgoing > s.bounce_vel) c = std::max(c, s.bounce * -outgoing);
+    }
+    rows.c[r] = c - dir.dot(drift) / h;
+    rows.cfm[r] = (s.mode & dContactSoftCFM) != 0 ? s.soft_cfm : world_cfm;
+    rows.lo[r] = 0;
+    rows.hi[r] = dInfinity;
+  } else {
+    rows.c[r] = -dir.dot(drift) / h;
+    const bool slip = (s.mode & (d == 1 ? dContactSlip1 : dContactSlip2)) != 0;
+    rows.cfm[r] = slip ? (d == 1 ? s.slip1 : s.slip2) : world_cfm;
+    const double mu = d == 1 ? s.mu : mu2;
+    rows.lo[r] = -mu;
+    rows.hi[r] = mu;
+  }
+}
+
+/// The rows of contact `fc`: the normal and the frictions its surface has.
+ContactRows contact_rows(FastContact* fc, Island& isl, Rows& rows, const FastParams& prm, double world_cfm,
+                         double world_erp) {
+  const dSurfaceParameters& s = fc->surface;
+  const Vector3d n = v3(fc->geom.normal);
+  const Vector3d p = v3(fc->geom.pos);
+  Vector3d t1, t2;
+  dVector3 nn{n.x(), n.y(), n.z(), 0}, a1, a2;
+  dPlaneSpace(nn, a1, a2);
+  t1 = v3(a1);
+  t2 = v3(a2);
+  const FastBodyRef* r1 = ref_of(fc->b1);
+  const FastBodyRef* r2 = ref_of(fc->b2);
+  Work* w1 = nullptr;
+  Work* w2 = nullptr;
+  for (Work* w : isl.works) {
+    if (r1 != nullptr && w->tree == r1->tree) w1 = w;
+    if (r2 != nullptr && w->tree == r2->tree) w2 = w;
+  }
+  const Vector3d drift = prm.contact_drift ? contact_drift(w1, r1, w2, r2, p) : Vector3d(0, 0, 0);
+  ContactRows cr{fc, rows.m, 1 + friction_rows(s), {n, t1, t2}, {w1, w2}};
+  if (w1 != nullptr) add_chain(rows, w1, r1->index);
+  if (w2 != nullptr) add_chain(rows, w2, r2->index);
+  const double mu2 = (s.mode & dContactMu2) != 0 ? s.mu2 : s.mu;
+  Vector3d dirs[3] = {n, t1, t2};
+  int k = 0;
+  for (int d = 0; d < 3; ++d) {
+    if (d == 1 && !(s.mu > 0)) continue;
+    if (d == 2 && !(mu2 > 0)) continue;
+    const int r = rows.m++;
+    cr.dir[k++] = dirs[d];
+    if (w1 != nullptr) add_point_row(rows, r, *w1, r1->index, p, dirs[d], 1.0);
+    if (w2 != nullptr) add_point_row(rows, r, *w2, r2->index, p, dirs[d], -1.0);
+    contact_row_terms(rows, r, d, *fc, isl, dirs[d], drift, mu2, prm, world_cfm, world_erp);
+  }
+  rows.pattern.close_group(k);
+  return cr;
+}
+
+/// The island's new velocities `sc.qd` and row forces `sc.lambda`: the LCP in velocity space
+/// when every row is soft, else ODE's dense LCP on J H^-1 J^T.
+void solve_island(Island& isl, const Rows& rows, int m, int cols, const FastParams& prm, IslandScratch& sc) {
+  const double h = prm.step;
+  sc.qd.resize(cols);
   const bool soft = m > 0 && (rows.cfm.head(m).array() > 0.0).all();
   if (soft) {
     // Every row is soft: the LCP in velocity space, one cols x cols solve per pivot.
-    hm.setZero(cols, cols);
-    p.resize(cols);
+    sc.hm.setZero(cols, cols);
+    sc.p.resize(cols);
     for (Work* w : isl.works) {
-      hm.block(w->offset, w->offset, w->dof, w->dof) = w->h_mat;
-      p.segment(w->offset, w->dof).noalias() = w->h_mat * w->qd + h * w->tau;
+      sc.hm.block(w->offset, w->offset, w->dof, w->dof) = w->h_mat;
+      sc.p.segment(w->offset, w->dof).noalias() = w->h_mat * w->qd + h * w->tau;
     }
-    if (!sole_list.empty()) sole_ties(sole_list, t_soles, prm);
-    solve_velocity_lcp(hm, p, rows.j, rows.pattern, rows.c, rows.cfm, rows.lo, rows.hi, h, qd, lambda,
-                       sole_list.empty() ? nullptr : &t_soles);
-  } else {
-    for (Work* w : isl.works) {
-      w->llt.compute(w->h_mat);
-      qd.segment(w->offset, w->dof) = w->qd + h * w->llt.solve(w->tau);
-    }
+    if (!sc.soles.empty()) sole_ties(sc.soles, t_soles, prm);
+    solve_velocity_lcp(sc.hm, sc.p, rows.j, rows.pattern, rows.c, rows.cfm, rows.lo, rows.hi, h, sc.qd, sc.lambda,
+                       sc.soles.empty() ? nullptr : &t_soles);
+    return;
   }
-  if (m > 0 && !soft) {
-    MatrixXd y(cols, m);
-    for (Work* w : isl.works)
-      y.middleRows(w->offset, w->dof) = w->llt.solve(rows.j.middleCols(w->offset, w->dof).transpose());
-    MatrixXd a(m, m);
-    for (int r = 0; r < m; ++r) {
-      const int col = rows.unit_col[static_cast<std::size_t>(r)];
-      if (col >= 0)
-        a.row(r) = y.row(col);
-      else
-        a.row(r).noalias() = rows.j.row(r) * y;
-    }
-    a.diagonal() += rows.cfm / h;
-    const VectorXd b = (rows.c - rows.j * qd) / h;
-    solve_box_lcp(a, b, rows.lo, rows.hi, lambda);
-    qd += h * (y * lambda);
+  for (Work* w : isl.works) {
+    w->llt.compute(w->h_mat);
+    sc.qd.segment(w->offset, w->dof) = w->qd + h * w->llt.solve(w->tau);
   }
+  if (m == 0) return;
+  MatrixXd y(cols, m);
+  for (Work* w : isl.works)
+    y.middleRows(w->offset, w->dof) = w->llt.solve(rows.j.middleCols(w->offset, w->dof).transpose());
+  MatrixXd a(m, m);
+  for (int r = 0; r < m; ++r) {
+    const int col = rows.unit_col[static_cast<std::size_t>(r)];
+    if (col >= 0)
+      a.row(r) = y.row(col);
+    else
+      a.row(r).noalias() = rows.j.row(r) * y;
+  }
+  a.diagonal() += rows.cfm / h;
+  const VectorXd b = (rows.c - rows.j * sc.qd) / h;
+  solve_box_lcp(a, b, rows.lo, rows.hi, sc.lambda);
+  sc.qd += h * (y * sc.lambda);
+}
+
+/// Each contact's force on its trees' bodies (and into its feedback, when asked for).
+void apply_contact_forces(const std::vector<ContactRows>& crow, const VectorXd& lambda) {
   for (const ContactRows& cr : crow) {
     Vector3d f(0, 0, 0);
     for (int k = 0; k < cr.count; ++k) f += cr.dir[k] * lambda[cr.first + k];
@@ -369,8 +389,33 @@ void step_island(Island& isl, const FastParams& prm, double world_cfm, double wo
     cr.c->feedback->f1[1] = f.y();
     cr.c->feedback->f1[2] = f.z();
   }
+}
+
+/// One step of one island: its hinge and contact rows, the LCP, the contact forces, integration.
+void step_island(Island& isl, const FastParams& prm, double world_cfm, double world_erp) {
+  Rows& rows = t_rows;
+  IslandScratch& sc = t_island;
+  const auto [m, cols] = hinge_rows_of(isl, rows, prm, world_cfm);
+  const bool with_soles = prm.leg_compliance && prm.joint_sag && world_cfm > 0;
+  sc.soles.clear();
+  if (with_soles) t_soles.reset(m);
+  sc.crow.clear();
+  for (FastContact* fc : isl.contacts) {
+    const ContactRows cr = contact_rows(fc, isl, rows, prm, world_cfm, world_erp);
+    const FastBodyRef* r1 = ref_of(fc->b1);
+    if (with_soles && cr.work[0] != nullptr && cr.work[1] == nullptr && r1->index > 0) {
+      const int so = sole_of(sc.soles, *cr.work[0], r1->index);
+      for (int q = 0; q < cr.count; ++q) {
+        t_soles.of_row[static_cast<std::size_t>(cr.first + q)] = so;
+        t_soles.dir[static_cast<std::size_t>(cr.first + q)] = cr.dir[q];
+      }
+    }
+    sc.crow.push_back(cr);
+  }
+  solve_island(isl, rows, m, cols, prm, sc);
+  apply_contact_forces(sc.crow, sc.lambda);
   for (Work* w : isl.works) {
-    w->qd = qd.segment(w->offset, w->dof);
+    w->qd = sc.qd.segment(w->offset, w->dof);
     fast::integrate(*w, prm);
   }
 }
