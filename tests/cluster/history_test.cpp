@@ -12,18 +12,14 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include "support/files.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using gaitswarm::test::slurp;
 using nlohmann::json;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class HistoryCommand : public ::testing::Test {
  protected:

@@ -26,20 +26,16 @@
 #include "gaitswarm/net/auth.hpp"
 #include "gaitswarm/net/frame.hpp"
 #include "gaitswarm/net/message.hpp"
+#include "support/wait.hpp"
 
 namespace gaitswarm::test {
 
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-/// Polls `pred` until it holds or `timeout` passes (for conditions with no event to wait on).
+/// Polls `pred` every 10 ms until it holds or `timeout` passes (support/wait.hpp).
 inline bool wait_until(const std::function<bool()>& pred, std::chrono::milliseconds timeout) {
-  const auto deadline = Clock::now() + timeout;
-  while (Clock::now() < deadline) {
-    if (pred()) return true;
-    std::this_thread::sleep_for(10ms);
-  }
-  return pred();
+  return wait_for(pred, timeout, 10ms);
 }
 
 /// A client that speaks as much or as little of the protocol as a test wants.

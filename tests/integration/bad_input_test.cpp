@@ -18,21 +18,17 @@
 #include <vector>
 
 #include "common/hostile_peer.hpp"
+#include "support/files.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using gaitswarm::test::slurp;
 using nlohmann::json;
 using gaitswarm::test::HostilePeer;
 using gaitswarm::test::wait_until;
 using namespace std::chrono_literals;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// A real `gaitswarm` child process with stdout and stderr in `log`; killed by the destructor.
 class Proc {

@@ -17,6 +17,7 @@
 #include <string>
 #include <thread>
 #include <vector>
+#include "support/wait.hpp"
 
 namespace {
 
@@ -231,7 +232,9 @@ TEST_F(CompareRun, InterruptWritesWhatIsDone) {
                     {"objective", gait_objective()},
                     {"workers", 1},
                     {"protocol", {{"trials", 0}}}};
-  // Budget 10 per run, four runs: the first finishes quickly, then SIGINT while the second runs.
+  // Budget 10 per run, four runs. When the first run's curves appear the child is frozen
+  // (SIGSTOP) before it can get far into the second, so the SIGINT it finds on SIGCONT always
+  // interrupts work that is left (three runs of gait episodes): no race with the runs finishing.
   const fs::path cfg_file = write_config(cfg), out = dir_ / "out";
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
@@ -242,19 +245,18 @@ TEST_F(CompareRun, InterruptWritesWhatIsDone) {
     ::execl(GAITSWARM_BINARY, GAITSWARM_BINARY, "compare", cfg_file.c_str(), "--out", out.c_str(), nullptr);
     ::_exit(127);
   }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(out / "curves.csv") && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // polling a file another process writes
+  const bool first_run_done = gaitswarm::test::wait_for([&] { return fs::exists(out / "curves.csv"); }, std::chrono::seconds(120),
+                                                        std::chrono::milliseconds(1));
+  ::kill(pid, SIGSTOP);
   ::kill(pid, SIGINT);
+  ::kill(pid, SIGCONT);
   int status = 0;
   ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(first_run_done) << text(dir_ / "compare.log");
   ASSERT_TRUE(WIFEXITED(status)) << text(dir_ / "compare.log");
   const json summary = read(out / "summary.json");
   ASSERT_FALSE(summary.is_discarded()) << text(dir_ / "compare.log");
-  if (WEXITSTATUS(status) == 0) {
-    GTEST_SKIP() << "the runs finished before the signal";
-  }
-  EXPECT_EQ(WEXITSTATUS(status), 130) << text(dir_ / "compare.log");
+  ASSERT_EQ(WEXITSTATUS(status), 130) << text(dir_ / "compare.log");
   EXPECT_TRUE(summary.at("interrupted").get<bool>());
   EXPECT_GE(summary.at("runs").size(), 1u);
   EXPECT_TRUE(summary.at("runs").at(0).at("complete").get<bool>());

@@ -14,23 +14,17 @@
 #include <regex>
 
 #include "../support/browser.hpp"
+#include "support/wait.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using gaitswarm::test::wait_for;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 using gaitswarm::test::slurp;
 
-bool wait_for(const std::function<bool()>& pred, std::chrono::milliseconds timeout) {
-  const auto deadline = Clock::now() + timeout;
-  while (Clock::now() < deadline) {
-    if (pred()) return true;
-    std::this_thread::sleep_for(50ms);  // polling files and a port: no event to wait on
-  }
-  return pred();
-}
 
 struct HttpReply {
   int status = 0;  // 0: no HTTP answer (connection refused, closed or timed out)

@@ -17,37 +17,21 @@
 #include <sstream>
 #include <thread>
 #include <vector>
+#include "support/files.hpp"
+#include "support/wait.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using gaitswarm::test::slurp;
+using gaitswarm::test::read_json;
+using gaitswarm::test::wait_for;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
-std::optional<json> read_json(const fs::path& p) {
-  auto j = json::parse(slurp(p), nullptr, false);
-  if (j.is_discarded()) return std::nullopt;
-  return j;
-}
 
-/// Polls `pred` (a file-system condition: there is no event to wait on) until it holds or the
-/// deadline passes.
-bool wait_for(const std::function<bool()>& pred, std::chrono::milliseconds timeout) {
-  const auto deadline = Clock::now() + timeout;
-  while (Clock::now() < deadline) {
-    if (pred()) return true;
-    std::this_thread::sleep_for(20ms);
-  }
-  return pred();
-}
 
 class TrainRun {
  public:

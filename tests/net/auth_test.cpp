@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "gaitswarm/common/error.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gaitswarm::net {
 namespace {
@@ -44,8 +45,7 @@ TEST(Auth, TokenTooShortThrows) {
 }
 
 TEST(Auth, TokenFromFileStripsNewlineAndFileWinsOverEnvironment) {
-  const auto dir = std::filesystem::temp_directory_path() / ("gs_token_" + to_hex(random_bytes(4)));
-  std::filesystem::create_directories(dir);
+  const test::TempDir dir("token");
   const auto file = dir / "token";
   std::ofstream(file) << "0123456789abcdef-secret\n";
   ::setenv("GAITSWARM_TOKEN", "environment-token-value", 1);
@@ -54,7 +54,6 @@ TEST(Auth, TokenFromFileStripsNewlineAndFileWinsOverEnvironment) {
   ::unsetenv("GAITSWARM_TOKEN");
   EXPECT_THROW(Token::load(std::nullopt), ConfigError);
   EXPECT_THROW(Token::load(dir / "missing"), ConfigError);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(Auth, ProofsDependOnEveryInputAndDirection) {

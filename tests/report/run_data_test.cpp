@@ -9,31 +9,16 @@
 
 #include "gaitswarm/report/csv.hpp"
 #include "gaitswarm/report/report.hpp"
+#include "support/files.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gaitswarm::report {
 namespace {
 
 namespace fs = std::filesystem;
+using gaitswarm::test::slurp;
 
-class TempDir {
- public:
-  TempDir() {
-    std::random_device rd;
-    path_ = fs::temp_directory_path() / ("gaitswarm_report_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  [[nodiscard]] const fs::path& path() const { return path_; }
-  void write(const std::string& name, const std::string& text) const {
-    fs::create_directories((path_ / name).parent_path());
-    std::ofstream(path_ / name, std::ios::binary) << text;
-  }
-
- private:
-  fs::path path_;
-};
+using gaitswarm::test::TempDir;
 
 bool has_note(const std::vector<std::string>& notes, const std::string& part) {
   for (const auto& n : notes)
@@ -41,12 +26,6 @@ bool has_note(const std::vector<std::string>& notes, const std::string& part) {
   return false;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 constexpr const char* kHeader = "time,group,agent,particle,iteration,fitness,cost,step_len,step_height\n";
 

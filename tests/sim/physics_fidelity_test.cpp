@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sim/trace_replay.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gaitswarm::sim::testing {
 namespace {
@@ -152,7 +153,8 @@ TEST(PhysicsFidelity, ReplayDetectsAWrongCommand) {
   // The comparison must be able to fail: replay stand_idle with a knee command spliced into the
   // settle phase (record of frame 29) and check that the joint error is reported.
   const std::string trace = std::string(GAITSWARM_FIXTURES_DIR) + "/traces/stand_idle.jsonl";
-  const fs::path tmp = fs::temp_directory_path() / "gaitswarm_bad_stand_idle.jsonl";
+  const gaitswarm::test::TempDir dir("bad_trace");
+  const fs::path tmp = dir / "bad_stand_idle.jsonl";
   {
     std::ifstream in(trace);
     std::ofstream out(tmp);

@@ -20,14 +20,9 @@
 #include <thread>
 #include <vector>
 
-namespace gaitswarm::test {
+#include "support/files.hpp"
 
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+namespace gaitswarm::test {
 
 /// Runs argv with stdout/stderr to files, in its own process group; returns the exit status,
 /// or -1 after killing the group when `timeout` passes first.

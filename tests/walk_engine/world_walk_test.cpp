@@ -10,6 +10,7 @@
 #include "gaitswarm/walk_engine/navigation.hpp"
 #include "gaitswarm/walk_engine/parameter_files.hpp"
 #include "gaitswarm/walk_engine/walk_engine.hpp"
+#include "support/world_sensors.hpp"
 
 namespace we = gaitswarm::walk_engine;
 namespace sim = gaitswarm::sim;
@@ -38,23 +39,10 @@ WalkRun walk(const we::WalkParameters& params, double walk_s, double stop_s,
   int n = 0;
   const double settle = 0.5;
   for (int k = 0; world.time() < settle + walk_s + stop_s; ++k) {
-    if (pending.size() == 2) {
-      for (const auto& ji : nao::joints())
-        world.set_joint_velocity(id, ji.joint, pending.front()[static_cast<std::size_t>(nao::index(ji.joint))]);
-      pending.pop_front();
-    }
-    world.step();
+    gaitswarm::test::step_replying_late(world, id, pending);
     const auto sense = world.sense(id);
     const double t = world.time();
-    we::SensorData s;
-    s.time = t;
-    s.joints = sense.joint_angle;
-    s.gyro = sense.gyro;
-    s.acc = sense.acc;
-    const auto& lf = sense.feet[static_cast<std::size_t>(sim::Foot::Left)];
-    const auto& rf = sense.feet[static_cast<std::size_t>(sim::Foot::Right)];
-    s.left_foot = {lf.touching, lf.centre, lf.force};
-    s.right_foot = {rf.touching, rf.centre, rf.force};
+    we::SensorData s = gaitswarm::test::sensor_data(sense, t);
     const double yaw = heading.update(t, sense.gyro.z(), k == 0 ? std::optional<double>(0.0) : std::nullopt);
     const Eigen::Vector3d p = sense.torso.translation();
     if (k == 0) p0 = p;
