@@ -63,21 +63,16 @@ RunConfig read_run_config(ConfigReader& r) {
   s.finish();
   if (c.algorithm == Algorithm::clpso) c.topology.groups = 1;
 
-  ConfigReader cl = r.child("clpso");
-  c.clpso.read(cl);
-  cl.finish();
-  ConfigReader ps = r.child("pso");
-  c.pso.read(ps);
-  ps.finish();
-  ConfigReader cm = r.child("cmaes");
-  c.cmaes.read(cm);
-  cm.finish();
-  ConfigReader ga = r.child("ga");
-  c.ga.read(ga);
-  ga.finish();
-  ConfigReader cf = r.child("cfo");
-  c.cfo.read(cf);
-  cf.finish();
+  auto section = [&r](std::string_view key, auto& params) {
+    ConfigReader sub = r.child(key);
+    params.read(sub);
+    sub.finish();
+  };
+  section("clpso", c.clpso);
+  section("pso", c.pso);
+  section("cmaes", c.cmaes);
+  section("ga", c.ga);
+  section("cfo", c.cfo);
   r.finish();
   return c;
 }

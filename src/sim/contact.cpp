@@ -1,5 +1,8 @@
 #include "sim/contact.hpp"
 
+#include <initializer_list>
+#include <utility>
+
 namespace gaitswarm::sim::detail {
 namespace {
 
@@ -41,27 +44,20 @@ dSurfaceParameters combine_surfaces(const SurfaceParams& mine, const SurfacePara
   dSurfaceParameters s{};
   s.mode = 0;
   s.mu = mine.mu * 0.5f + other.mu * 0.5f;
-  if (const int n = presence(mine, other, dContactSoftCFM); n > 0) {
-    s.soft_cfm = mix(mine.soft_cfm, other.soft_cfm, n);
-    s.mode |= dContactSoftCFM;
-  }
-  if (const int n = presence(mine, other, dContactSoftERP); n > 0) {
-    s.soft_erp = mix(mine.soft_erp, other.soft_erp, n);
-    s.mode |= dContactSoftERP;
-  }
-  if (const int n = presence(mine, other, dContactBounce); n > 0) {
-    s.bounce = mix(mine.bounce, other.bounce, n);
-    s.bounce_vel = mix(mine.bounce_vel, other.bounce_vel, n);
-    s.mode |= dContactBounce;
-  }
-  if (const int n = presence(mine, other, dContactSlip1); n > 0) {
-    s.slip1 = mix(mine.slip1, other.slip1, n);
-    s.mode |= dContactSlip1;
-  }
-  if (const int n = presence(mine, other, dContactSlip2); n > 0) {
-    s.slip2 = mix(mine.slip2, other.slip2, n);
-    s.mode |= dContactSlip2;
-  }
+  // An optional property (its mode bit): mixed from the surfaces that have it, else left unset.
+  using Field = std::pair<float SurfaceParams::*, dReal dSurfaceParameters::*>;
+  auto blend = [&](int bit, std::initializer_list<Field> fields) {
+    const int n = presence(mine, other, bit);
+    if (n == 0) return;
+    for (const auto& [from, to] : fields) s.*to = mix(mine.*from, other.*from, n);
+    s.mode |= bit;
+  };
+  blend(dContactSoftCFM, {{&SurfaceParams::soft_cfm, &dSurfaceParameters::soft_cfm}});
+  blend(dContactSoftERP, {{&SurfaceParams::soft_erp, &dSurfaceParameters::soft_erp}});
+  blend(dContactBounce, {{&SurfaceParams::bounce, &dSurfaceParameters::bounce},
+                         {&SurfaceParams::bounce_vel, &dSurfaceParameters::bounce_vel}});
+  blend(dContactSlip1, {{&SurfaceParams::slip1, &dSurfaceParameters::slip1}});
+  blend(dContactSlip2, {{&SurfaceParams::slip2, &dSurfaceParameters::slip2}});
   return s;
 }
 

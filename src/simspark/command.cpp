@@ -217,15 +217,8 @@ std::string encode_commands(std::span<const AgentCommand> cmds, int robot_type) 
 }
 
 Status decode_agent_message(std::string_view text, AgentMessage& out, SexpDocument& doc) {
-  out.clear();
-  if (Status s = doc.parse(text)) return s;
   const Decoder d{out};
-  for (SexpNode pred : doc) {
-    const std::string_view h = pred.head();
-    if (!pred.is_list() || h.empty()) {
-      out.unknown.push_back({std::string(h), pred.offset()});
-      continue;
-    }
+  return detail::decode_each(text, out, doc, [&](SexpNode pred, std::string_view h) {
     if (h == "syn") {
       out.commands.emplace_back(SynCommand{});
     } else if (auto j = detail::joint_from_effector_name(h)) {
@@ -241,17 +234,14 @@ Status decode_agent_message(std::string_view text, AgentMessage& out, SexpDocume
     } else if (h == "pass") {
       out.commands.emplace_back(PassCommand{});
     } else {
-      out.unknown.push_back({std::string(h), pred.offset()});
+      return false;
     }
-  }
-  return {};
+    return true;
+  });
 }
 
 Expected<AgentMessage> parse_agent_message(std::string_view text) {
-  SexpDocument doc;
-  AgentMessage m;
-  if (Status s = decode_agent_message(text, m, doc)) return s;
-  return m;
+  return detail::parse_with<AgentMessage>(text, [](std::string_view t, AgentMessage& m, SexpDocument& d) { return decode_agent_message(t, m, d); });
 }
 
 }  // namespace gaitswarm::simspark

@@ -248,14 +248,9 @@ std::string encode_trainer_commands(std::span<const TrainerCommand> cmds) {
 }
 
 Status decode_trainer_message(std::string_view text, TrainerMessage& out, SexpDocument& doc) {
-  out.clear();
-  if (Status s = doc.parse(text)) return s;
   const Decoder d{out};
-  for (SexpNode pred : doc) {
-    const std::string_view h = pred.head();
-    if (!pred.is_list() || h.empty()) {
-      out.unknown.push_back({std::string(h), pred.offset()});
-    } else if (h == "agent") {
+  return detail::decode_each(text, out, doc, [&](SexpNode pred, std::string_view h) {
+    if (h == "agent") {
       d.agent(pred);
     } else if (h == "ball") {
       d.ball(pred);
@@ -285,17 +280,14 @@ Status decode_trainer_message(std::string_view text, TrainerMessage& out, SexpDo
     } else if (h == "killsim") {
       out.commands.emplace_back(KillSimCommand{});
     } else {
-      out.unknown.push_back({std::string(h), pred.offset()});
+      return false;
     }
-  }
-  return {};
+    return true;
+  });
 }
 
 Expected<TrainerMessage> parse_trainer_message(std::string_view text) {
-  SexpDocument doc;
-  TrainerMessage m;
-  if (Status s = decode_trainer_message(text, m, doc)) return s;
-  return m;
+  return detail::parse_with<TrainerMessage>(text, [](std::string_view t, TrainerMessage& m, SexpDocument& d) { return decode_trainer_message(t, m, d); });
 }
 
 Status decode_monitor_header(std::string_view text, MonitorHeader& out, SexpDocument& doc) {

@@ -10,6 +10,7 @@
 
 #include "gaitswarm/nao/robot_model.hpp"
 #include "gaitswarm/simspark/sexp.hpp"
+#include "gaitswarm/simspark/status.hpp"
 
 namespace gaitswarm::simspark::detail {
 
@@ -103,6 +104,31 @@ inline std::optional<nao::Joint> joint_from_effector_name(std::string_view n) no
   if (n.size() != 4 || n[2] != 'e') return std::nullopt;
   const char hj[4] = {n[0], n[1], 'j', n[3]};
   return joint_from_hj(std::string_view(hj, 4));
+}
+
+/// The loop of decode_<x>_message: `text` parsed into `doc`, then `handle(pred, head)` for each
+/// top-level predicate; one that is no list, has no head or that `handle` does not know (it
+/// returns false) goes to out.unknown with its offset.
+template <class Message, class Handle>
+Status decode_each(std::string_view text, Message& out, SexpDocument& doc, Handle handle) {
+  out.clear();
+  if (Status s = doc.parse(text)) return s;
+  for (SexpNode pred : doc) {
+    const std::string_view h = pred.head();
+    if (pred.is_list() && !h.empty() && handle(pred, h)) continue;
+    out.unknown.push_back({std::string(h), pred.offset()});
+  }
+  return {};
+}
+
+/// parse_<x>_message on top of its decode_<x>_message(text, message, document): a fresh
+/// document, the message or the decoder's Status.
+template <class Message, class Decode>
+Expected<Message> parse_with(std::string_view text, Decode decode) {
+  SexpDocument doc;
+  Message m;
+  if (Status s = decode(text, m, doc)) return s;
+  return m;
 }
 
 }  // namespace gaitswarm::simspark::detail
