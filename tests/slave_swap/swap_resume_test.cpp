@@ -84,7 +84,7 @@ TEST(SwapUnevaluatedReport, FirstEvaluationGivenUpIsJournaledNotEvaluatedAndTheS
   c.start_swap(0);
   c.start_agent(0);
   // Fails all 5 attempts of its first evaluation (iteration 0), then works.
-  c.start_agent(0, [](const agent_client::TrainConfig& config) {
+  c.start_agent(0, [](const problem::TrainConfig& config) {
     return std::make_unique<FailingBackend>(agent_client::make_backend(config), 5);
   });
   ASSERT_TRUE(c.wait_finished(90s)) << "the slot whose first evaluation was given up never reported";
@@ -107,7 +107,7 @@ TEST(SwapUnevaluatedReport, FirstEvaluationGivenUpIsJournaledNotEvaluatedAndTheS
   EXPECT_GE(evaluated_later, 5U);
   EXPECT_EQ(c.swap_evaluations(0), evaluated_lines(journal));
   // history.csv: a row per evaluated journal line; the skipped evaluation has none.
-  EXPECT_EQ(master::write_history_csv(c.master_dir(), {}, false), evaluated_lines(journal));
+  EXPECT_EQ(master::write_history_csv(c.master_dir(), {}, pso::Sense::minimise), evaluated_lines(journal));
 }
 
 }  // namespace

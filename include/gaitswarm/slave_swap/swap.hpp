@@ -26,8 +26,10 @@
 #include <string>
 #include <vector>
 
-#include "gaitswarm/agent_client/run_files.hpp"
-#include "gaitswarm/agent_client/train_config.hpp"
+#include "gaitswarm/common/run_files.hpp"
+#include "gaitswarm/problem/problem.hpp"
+#include "gaitswarm/problem/train_config.hpp"
+#include "gaitswarm/net/reconnect.hpp"
 #include "gaitswarm/net/session.hpp"
 #include "gaitswarm/pso/pools.hpp"
 
@@ -43,6 +45,9 @@ struct SwapOptions {
   std::filesystem::path port_file;           ///< if set, the bound agent port is written here
   net::SessionOptions session;
   double retry_s = 30.0;                     ///< master reconnect window
+  /// Describes the run's objective (its box checks reported positions); the default knows the
+  /// benchmark functions, `gaitswarm swap` passes agent_client::describe_problem for gaits.
+  problem::Describer problem = problem::describe_benchmark;
 };
 
 class SwapDaemon {
@@ -89,6 +94,7 @@ class SwapDaemon {
   void check_stragglers();
   /// Dimension of the search space: the box's, else that of the pool's points (0: none yet).
   std::size_t dimension() const;
+  std::optional<pso::SearchBox> problem_box(const problem::TrainConfig& config) const;
   /// The deadline in force: the configured one, or the automatic one from eval_times_.
   double straggler_deadline_s() const;
   /// A slot whose agent reported this iteration and is not evaluating a borrowed particle.
@@ -98,37 +104,42 @@ class SwapDaemon {
   SwapOptions opt_;
   net::Token token_;
   std::filesystem::path checkpoint_file_, journal_file_;
-  net::asio::steady_timer retry_timer_;
-  std::chrono::steady_clock::time_point retry_deadline_;
-  std::chrono::milliseconds backoff_{50};
+  net::Reconnect retry_;  // towards the master: backoff up to 0.5 s
   std::shared_ptr<net::Session> master_;
   std::unique_ptr<net::Listener> listener_;
   std::vector<std::shared_ptr<net::Session>> waiting_;  // agents connected before params
-  std::vector<std::shared_ptr<net::Session>> agents_;   // by slot
+  /// One particle's slot: its agent, state and progress in the iteration in progress.
+  struct Slot {
+    std::shared_ptr<net::Session> agent;  ///< the agent that owns the slot (null: vacant)
+    nlohmann::json state = nullptr;        ///< particle state (null before its first report)
+    bool reported = false;                 ///< reported in the iteration in progress
+    /// The agents the particle was handed to this iteration (a report of it is accepted from
+    /// them), and the time of the last hand-over.
+    std::vector<std::weak_ptr<net::Session>> lent_to;
+    std::optional<std::chrono::steady_clock::time_point> lent_at;
+    std::optional<std::uint64_t> taken_over;      ///< last iteration continued by another agent
+    std::optional<std::uint64_t> lent_iteration;  ///< last iteration handed to another agent
+  };
+  /// A new iteration: no slot has reported or is lent.
+  void clear_iteration();
+  bool all_reported() const;
 
   std::string run_id_;
-  std::optional<agent_client::TrainConfig> config_;
+  std::optional<problem::TrainConfig> config_;
   nlohmann::json params_config_;
   std::uint64_t seed_ = 0;
   std::optional<pso::LocalPool> lp_;
-  std::vector<nlohmann::json> states_;
-  std::vector<bool> reported_;
+  std::vector<Slot> slots_;
   std::uint64_t iteration_ = 0;
   Phase phase_ = Phase::evaluating;
   std::optional<net::Lbest> pending_lbest_;
   std::optional<net::Pool> last_pool_;
   net::asio::steady_timer straggler_timer_;
   std::chrono::steady_clock::time_point iteration_started_;
-  /// Per slot, for the iteration in progress: the agents it was handed to (a report of the
-  /// particle is accepted from them), and the time of the last hand-over.
-  std::vector<std::vector<std::weak_ptr<net::Session>>> lent_to_;
-  std::vector<std::optional<std::chrono::steady_clock::time_point>> lent_at_;
-  std::vector<std::optional<std::uint64_t>> taken_over_;  ///< last iteration continued by another agent
-  std::vector<std::optional<std::uint64_t>> lent_iteration_;  ///< last iteration handed to another agent
   std::deque<double> eval_times_;  ///< recent eval_seconds of the group (automatic deadline)
   std::uint64_t takeovers_ = 0;
   std::uint64_t evaluations_ = 0;
-  std::unique_ptr<agent_client::Journal> journal_;
+  std::unique_ptr<gaitswarm::Journal> journal_;
   bool finished_ = false;
   std::shared_ptr<bool> alive_;
   std::function<void(int)> on_finished_;

@@ -1,4 +1,4 @@
-#include "cli/validate.hpp"
+#include "gaitswarm/experiment/validate.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -8,17 +8,18 @@
 #include <stdexcept>
 #include <vector>
 
-#include "cli/compare_workers.hpp"
-#include "gaitswarm/agent_client/run_files.hpp"
+#include "gaitswarm/experiment/protocol_jobs.hpp"
+#include "gaitswarm/common/run_files.hpp"
 #include "gaitswarm/common/config.hpp"
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/common/log.hpp"
 #include "gaitswarm/fitness/episode.hpp"
 #include "gaitswarm/report/csv.hpp"
+#include "gaitswarm/fitness/gait_files.hpp"
 #include "gaitswarm/walk_engine/parameter_files.hpp"
 #include "gaitswarm/walk_engine/parameters.hpp"
 
-namespace gaitswarm::cli {
+namespace gaitswarm::experiment {
 
 namespace fs = std::filesystem;
 namespace we = walk_engine;
@@ -107,7 +108,7 @@ std::vector<Candidate> top_candidates(const fs::path& history, int n, const std:
 
 fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
   auto log = logger("train");
-  const auto best = nlohmann::json::parse(agent_client::read_file(stage_dir / "best.json"));
+  const auto best = nlohmann::json::parse(gaitswarm::read_file(stage_dir / "best.json"));
   const auto dir = we::find_config_dir();
   // The table the stage was trained with (its extension rows are optimised parameters too).
   fs::path table_file = dir / "walk/parameters.json";
@@ -124,10 +125,8 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
   const auto defaults = we::load_walk_parameters(dir / "walk/default.json", table);
   // Each candidate on the same base as best.json (its objective's base walk file).
   we::WalkParameters base = defaults;
-  if (best.contains("describe") && best.at("describe").contains("base")) {
-    const fs::path b = best.at("describe").at("base").get<std::string>();
-    base = we::load_walk_parameter_file(b.is_absolute() || fs::exists(b) ? b : dir.parent_path() / b, defaults, table);
-  }
+  if (best.contains("describe") && best.at("describe").contains("base"))
+    base = fitness::load_gait_file(best.at("describe").at("base").get<std::string>(), table);
   for (Candidate& c : cands) {
     we::WalkParameters w = base;
     std::vector<double> x;
@@ -137,7 +136,7 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
   std::optional<fitness::GaitSwitch> sw;
   if (o.straight_params) {
     fitness::GaitSwitch g;
-    g.straight = we::load_walk_parameter_file(*o.straight_params, defaults, table);
+    g.straight = fitness::load_gait_file(o.straight_params->string(), table);
     g.turn_threshold = o.switch_turn_rate;
     g.blend_s = o.switch_blend_s;
     sw = g;
@@ -157,7 +156,7 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
   pp.protocol = o.protocol;
   pp.trials = o.trials;
   pp.seed = o.seed;
-  const int angles = pp.protocol == fitness::Protocol::Straight ? 1 : static_cast<int>(pp.angles.size());
+  const int angles = static_cast<int>(fitness::protocol_angles(pp).size());
 
   // One protocol job per candidate, the same trial seeds for each (run_protocol_jobs seeds every
   // job from pp.seed, as `gaitswarm eval --seed` does), on o.workers own simulators; a simulator
@@ -238,7 +237,7 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
                        {"chosen_base", chosen->is_base},
                        {"candidates", table_json}};
   const fs::path file = stage_dir / "validated.json";
-  agent_client::atomic_write_file(file, out.dump(2) + "\n");
+  gaitswarm::atomic_write_file(file, out.dump(2) + "\n");
   if (chosen->is_base)
     log->info("validation: no turning candidate beats the straight set: kept it for turning too ({} falls in {} trials, "
               "{:.3f} m/s): {}", chosen->falls, chosen->records.size(), chosen->speed, file.string());
@@ -248,4 +247,4 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
   return file;
 }
 
-}  // namespace gaitswarm::cli
+}  // namespace gaitswarm::experiment
