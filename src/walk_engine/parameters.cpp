@@ -27,29 +27,43 @@ const std::vector<std::pair<std::string, Field>>& optimised_fields() {
   return f;
 }
 
-/// Fixed parameters a table may add after the 13 (gaitswarm's extensions, docs/walk_engine.md
-/// "Optimising more than Table 1"), with the ranges read_walk_parameters() accepts for them.
+/// The fixed (double) parameters with the ranges read_walk_parameters() accepts; the optimisable
+/// ones may also be extension rows of a table after the 13 (docs/training.md, "Extension rows").
 struct ExtensionField {
   const char* name;
   Field field;
   double lo, hi;
+  bool optimisable;
 };
-const std::vector<ExtensionField>& extension_fields() {
+const std::vector<ExtensionField>& fixed_fields() {
+  using P = WalkParameters;
   static const std::vector<ExtensionField> f{
-      {"double_support_time", &WalkParameters::double_support_time, 0.02, 0.5},
-      {"torso_pitch", &WalkParameters::torso_pitch, -0.5, 0.5},
-      {"position_gain", &WalkParameters::position_gain, 0.05, 1.0},
-      {"velocity_feedforward", &WalkParameters::velocity_feedforward, 0.0, 1.0},
-      {"swing_linear_share", &WalkParameters::swing_linear_share, 0.0, 1.0},
-      {"joint_speed_share", &WalkParameters::joint_speed_share, 0.0, 4.0},
-      {"gyro_pitch_gain", &WalkParameters::gyro_pitch_gain, -1.0, 1.0},
-      {"gyro_roll_gain", &WalkParameters::gyro_roll_gain, -1.0, 1.0},
+      {"double_support_time", &P::double_support_time, 0.02, 0.5, true},
+      {"torso_pitch", &P::torso_pitch, -0.5, 0.5, true},
+      {"position_gain", &P::position_gain, 0.05, 1.0, true},
+      {"velocity_feedforward", &P::velocity_feedforward, 0.0, 1.0, true},
+      {"swing_linear_share", &P::swing_linear_share, 0.0, 1.0, true},
+      {"joint_speed_share", &P::joint_speed_share, 0.0, 4.0, true},
+      {"gyro_pitch_gain", &P::gyro_pitch_gain, -1.0, 1.0, true},
+      {"gyro_roll_gain", &P::gyro_roll_gain, -1.0, 1.0, true},
+      {"start_time", &P::start_time, 0.02, 2.0, false},
+      {"stop_time", &P::stop_time, 0.02, 2.0, false},
+      {"zmp_heel", &P::zmp_heel, -0.08, 0.08, false},
+      {"zmp_toe", &P::zmp_toe, -0.08, 0.08, false},
+      {"max_side_step", &P::max_side_step, 0.0, 0.1, false},
+      {"max_forward_change", &P::max_forward_change, 0.001, 0.2, false},
+      {"max_side_change", &P::max_side_change, 0.001, 0.1, false},
+      {"max_turn_change", &P::max_turn_change, 0.001, 1.0, false},
+      {"zmp_gain", &P::zmp_gain, -2.0, 2.0, false},
+      {"shoulder_pitch", &P::shoulder_pitch, -2.09, 2.09, false},
+      {"shoulder_roll", &P::shoulder_roll, 0.0, 1.5, false},
+      {"elbow_roll", &P::elbow_roll, 0.0, 1.5, false},
   };
   return f;
 }
 const ExtensionField* find_extension(const std::string& name) {
-  for (const auto& e : extension_fields())
-    if (name == e.name) return &e;
+  for (const auto& e : fixed_fields())
+    if (e.optimisable && name == e.name) return &e;
   return nullptr;
 }
 /// The field of any name a table may hold; throws std::invalid_argument for others.
@@ -81,7 +95,8 @@ std::vector<ParameterSpec> load_parameter_table(const std::filesystem::path& fil
   ConfigReader r = ConfigReader::from_file(file);
   std::vector<ParameterSpec> table;
   std::vector<std::string> allowed = optimised_names();
-  for (const auto& e : extension_fields()) allowed.emplace_back(e.name);
+  for (const auto& e : fixed_fields())
+    if (e.optimisable) allowed.emplace_back(e.name);
   for (ConfigReader& row : r.children("parameters")) {
     ParameterSpec s;
     row.require("name", s.name, allowed);
@@ -130,26 +145,7 @@ WalkParameters read_walk_parameters(ConfigReader& r, const std::vector<Parameter
     if (const auto* e = find_extension(s.name)) p.*(e->field) = s.default_value;
   ConfigReader f = r.child("fixed");
   f.read("robot_type", p.robot_type, 0, 4);
-  f.read("double_support_time", p.double_support_time, 0.02, 0.5);
-  f.read("start_time", p.start_time, 0.02, 2.0);
-  f.read("stop_time", p.stop_time, 0.02, 2.0);
-  f.read("zmp_heel", p.zmp_heel, -0.08, 0.08);
-  f.read("zmp_toe", p.zmp_toe, -0.08, 0.08);
-  f.read("max_side_step", p.max_side_step, 0.0, 0.1);
-  f.read("max_forward_change", p.max_forward_change, 0.001, 0.2);
-  f.read("max_side_change", p.max_side_change, 0.001, 0.1);
-  f.read("max_turn_change", p.max_turn_change, 0.001, 1.0);
-  f.read("torso_pitch", p.torso_pitch, -0.5, 0.5);
-  f.read("position_gain", p.position_gain, 0.05, 1.0);
-  f.read("velocity_feedforward", p.velocity_feedforward, 0.0, 1.0);
-  f.read("swing_linear_share", p.swing_linear_share, 0.0, 1.0);
-  f.read("joint_speed_share", p.joint_speed_share, 0.0, 4.0);
-  f.read("gyro_pitch_gain", p.gyro_pitch_gain, -1.0, 1.0);
-  f.read("gyro_roll_gain", p.gyro_roll_gain, -1.0, 1.0);
-  f.read("zmp_gain", p.zmp_gain, -2.0, 2.0);
-  f.read("shoulder_pitch", p.shoulder_pitch, -2.09, 2.09);
-  f.read("shoulder_roll", p.shoulder_roll, 0.0, 1.5);
-  f.read("elbow_roll", p.elbow_roll, 0.0, 1.5);
+  for (const auto& e : fixed_fields()) f.read(e.name, p.*(e.field), e.lo, e.hi);
   f.finish();
   if (p.zmp_heel > p.zmp_toe) f.fail("zmp_heel", "must not be above zmp_toe");
   r.finish();
