@@ -49,7 +49,7 @@ TEST_F(GaitFiles, CommittedResultsAreTheSameOnTheirBaseAsOnTheDefaultWalk) {
   for (const auto& e : fs::directory_iterator(GAITSWARM_SOURCE_DIR "/configs/walk")) {
     std::ifstream in(e.path());
     const auto j = nlohmann::json::parse(in);
-    if (!j.contains("parameters") || e.path().filename() == "parameters.json") continue;
+    if (!j.contains("parameters") || !j.at("parameters").is_object()) continue;  // walk configs, parameter tables
     ++results;
     const auto on_base = load_gait_file(e.path().string(), table_);
     const auto on_default = we::load_walk_parameter_file(e.path(), default_, table_);
