@@ -1,74 +1,18 @@
-// `gaitswarm history RUN_DIR`: merges the swap daemons' evaluation journals
-// (evaluations_g<G>.jsonl) found in RUN_DIR into RUN_DIR/history.csv, the file `gaitswarm train`
-// writes when a run ends. For runs whose roles were started by hand (docs/cluster.md): copy every
-// group's journal from its swap's --state-dir into the master's --out, then run this.
-#include <filesystem>
-#include <iostream>
+// `gaitswarm history RUN_DIR`: options -> experiment::run_history (src/experiment/history.cpp),
+// the groups' evaluation journals of a run directory merged into history.csv.
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "gaitswarm/agent_client/fitness_backend.hpp"
-#include "gaitswarm/common/run_files.hpp"
-#include "gaitswarm/problem/train_config.hpp"
-#include "gaitswarm/common/error.hpp"
-#include "gaitswarm/common/log.hpp"
-#include "gaitswarm/master/history.hpp"
+#include "gaitswarm/experiment/history.hpp"
 
 namespace gaitswarm::cli {
 
-namespace {
-
-namespace fs = std::filesystem;
-
-struct HistoryArgs {
-  std::string run_dir, config;
-};
-
-/// The run's config: --config, else the copy the master wrote into best.json, else
-/// RUN_DIR/config.json (a `gaitswarm train` run directory). Throws ConfigError.
-problem::TrainConfig run_config(const HistoryArgs& a) {
-  if (!a.config.empty()) return problem::load_train_config(a.config);
-  const fs::path dir(a.run_dir);
-  if (fs::exists(dir / "best.json")) {
-    const auto best = nlohmann::json::parse(gaitswarm::read_file(dir / "best.json"), nullptr, false);
-    if (best.is_object() && best.contains("config"))
-      return problem::parse_train_config(best.at("config"), (dir / "best.json").string() + ": config");
-  }
-  if (fs::exists(dir / "config.json")) return problem::load_train_config(dir / "config.json");
-  throw ConfigError(a.run_dir + ": no best.json with a config and no config.json; give --config");
-}
-
-int run_history(const HistoryArgs& a) {
-  const fs::path dir(a.run_dir);
-  if (!fs::is_directory(dir)) throw ConfigError(a.run_dir + ": not a directory");
-  const auto config = run_config(a);
-  // A group without its journal would silently lose its evaluations: refuse.
-  for (int g = 0; g < config.groups(); ++g) {
-    const fs::path journal = dir / ("evaluations_g" + std::to_string(g) + ".jsonl");
-    if (!fs::exists(journal))
-      throw ConfigError(journal.string() + ": missing (the run has " + std::to_string(config.groups()) +
-                        " groups; copy each group's journal from its swap's --state-dir)");
-  }
-  std::vector<std::string> names;
-  try {
-    names = agent_client::make_backend(config)->parameter_names();
-  } catch (const ConfigError&) {
-    // Backend not available on this host: columns x0..x(D-1).
-  }
-  const auto rows = master::write_history_csv(dir, names, config.run.objective.sense());
-  logger("history")->info("{}: {} evaluations from {} group journals", (dir / "history.csv").string(), rows,
-                          config.groups());
-  return 0;
-}
-
-}  // namespace
-
 void add_history(CLI::App& app, int& exit_code) {
-  auto a = std::make_shared<HistoryArgs>();
+  auto a = std::make_shared<experiment::HistoryOptions>();
   auto* sub = app.add_subcommand("history", "merge the groups' evaluation journals of a run directory into history.csv");
   sub->add_option("run_dir", a->run_dir, "the master's --out, holding every group's evaluations_g<G>.jsonl")->required();
   sub->add_option("--config", a->config, "run config (default: the one recorded in RUN_DIR/best.json)");
-  sub->callback([a, &exit_code] { exit_code = run_history(*a); });
+  sub->callback([a, &exit_code] { exit_code = experiment::run_history(*a); });
 }
 
 }  // namespace gaitswarm::cli
