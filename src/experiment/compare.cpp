@@ -13,14 +13,15 @@
 #include <optional>
 #include <sstream>
 
-#include "experiment/compare_output.hpp"
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/common/log.hpp"
 #include "gaitswarm/common/run_files.hpp"
+#include "gaitswarm/experiment/compare_config.hpp"
 #include "gaitswarm/experiment/parallel_evaluator.hpp"
 #include "gaitswarm/experiment/protocol_jobs.hpp"
 #include "gaitswarm/experiment/train_progress.hpp"
 #include "gaitswarm/fitness/gait_files.hpp"
+#include "gaitswarm/report/compare_output.hpp"
 #include "gaitswarm/walk_engine/parameter_files.hpp"
 
 namespace gaitswarm::experiment {
@@ -30,10 +31,27 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
-using detail::fmt;
-using detail::RunRecord;
-using detail::TestResults;
-using detail::to_fitness;
+using report::CompareRun;
+using report::CompareTests;
+
+std::string fmt(double v, int prec) { return report::fixed(v, prec); }
+pso::Sense sense_of(bool gait) { return gait ? pso::Sense::maximise : pso::Sense::minimise; }
+double to_fitness(double cost, bool gait) { return pso::from_cost(sense_of(gait), cost); }
+
+/// The headings of the comparison's files (report::CompareSetup) from its config.
+report::CompareSetup setup_of(const CompareConfig& cfg) {
+  report::CompareSetup s;
+  s.source = cfg.source;
+  s.raw = cfg.raw;
+  for (const auto a : cfg.algorithms) s.algorithms.push_back(optim::to_string(a));
+  s.seeds = cfg.seeds.size();
+  s.max_evaluations = cfg.max_evaluations;
+  s.population = cfg.population;
+  s.function = cfg.objective.value("function", std::string());
+  s.fitness = cfg.objective.value("fitness", std::string("F1"));
+  s.gait = cfg.is_gait();
+  return s;
+}
 
 std::atomic<bool> g_compare_stop{false};
 extern "C" void on_compare_signal(int) { g_compare_stop = true; }
@@ -85,10 +103,10 @@ class Progress {
 int replot(const CompareConfig& cfg, const fs::path& dir) {
   const bool gait = cfg.is_gait();
   const json summary = json::parse(read_file(dir / "summary.json"));
-  std::vector<RunRecord> runs;
+  std::vector<CompareRun> runs;
   for (const auto& r : summary.at("runs")) {
-    RunRecord rec;
-    rec.algorithm = optim::parse_algorithm(r.at("algorithm").get<std::string>());
+    CompareRun rec;
+    rec.algorithm = optim::to_string(optim::parse_algorithm(r.at("algorithm").get<std::string>()));
     rec.seed = r.at("seed").get<std::uint64_t>();
     rec.complete = r.at("complete").get<bool>();
     runs.push_back(rec);
@@ -104,12 +122,12 @@ int replot(const CompareConfig& cfg, const fs::path& dir) {
     std::getline(ss, ev, ',');
     std::getline(ss, fit, ',');
     for (auto& r : runs)
-      if (optim::to_string(r.algorithm) == alg && r.seed == std::stoull(seed)) {
+      if (r.algorithm == alg && r.seed == std::stoull(seed)) {
         const double f = std::stod(fit);
-        r.trace.emplace_back(std::stoll(ev), pso::to_cost(detail::sense_of(gait), f));
+        r.trace.emplace_back(std::stoll(ev), pso::to_cost(sense_of(gait), f));
       }
   }
-  detail::write_plot(dir, cfg, runs, gait);
+  report::write_compare_plot(dir, setup_of(cfg), runs);
   logger("compare")->info("replotted {} runs into {}", runs.size(), (dir / "compare_fitness.png").string());
   return 0;
 }
@@ -126,13 +144,13 @@ fs::path output_dir(const CompareOptions& a) {
 
 /// What the optimisation phase leaves for the tests and the tables.
 struct Optimisation {
-  std::vector<RunRecord> runs;
+  std::vector<CompareRun> runs;
   int failures = 0;
   bool interrupted = false;
 };
 
 /// One optimisation run of `alg` with `seed` on `ev`.
-RunRecord run_one(const CompareConfig& cfg, optim::Algorithm alg, std::uint64_t seed, ParallelEvaluator& ev,
+CompareRun run_one(const CompareConfig& cfg, optim::Algorithm alg, std::uint64_t seed, ParallelEvaluator& ev,
                   const std::string& head, std::int64_t done_evals, double total_evals, Progress& progress) {
   const bool gait = cfg.is_gait();
   const optim::RunConfig rc = cfg.run_config(alg, seed);
@@ -149,8 +167,8 @@ RunRecord run_one(const CompareConfig& cfg, optim::Algorithm alg, std::uint64_t 
                       format_minutes(rate > 0 ? (total_evals - all) / rate : NAN),
                   false);
   };
-  RunRecord rec;
-  rec.algorithm = alg;
+  CompareRun rec;
+  rec.algorithm = optim::to_string(alg);
   rec.seed = seed;
   try {
     const optim::OptimizeResult r = optim::optimise(*opt, ev, rc.max_evaluations);
@@ -172,6 +190,7 @@ RunRecord run_one(const CompareConfig& cfg, optim::Algorithm alg, std::uint64_t 
 /// rewritten after each run, the figure, tables and summary at the end.
 Optimisation optimise_all(const CompareConfig& cfg, const fs::path& dir, Progress& progress) {
   const bool gait = cfg.is_gait();
+  const report::CompareSetup setup = setup_of(cfg);
   problem::TrainConfig tc;
   tc.run = cfg.run_config(cfg.algorithms.front(), cfg.seeds.front());
   tc.raw = cfg.run_config_json(cfg.algorithms.front(), cfg.seeds.front());
@@ -192,7 +211,7 @@ Optimisation optimise_all(const CompareConfig& cfg, const fs::path& dir, Progres
       ++run_index;
       const std::string head = "run " + std::to_string(run_index) + "/" + std::to_string(total_runs) + " " +
                                optim::to_string(alg) + " seed " + std::to_string(seed);
-      RunRecord rec = run_one(cfg, alg, seed, ev, head, done_evals, total_evals, progress);
+      CompareRun rec = run_one(cfg, alg, seed, ev, head, done_evals, total_evals, progress);
       o.interrupted = o.interrupted || !rec.complete;
       done_evals += rec.evaluations;
       progress.show(head + (rec.complete ? " done" : " interrupted") + ": " + std::to_string(rec.evaluations) +
@@ -203,28 +222,39 @@ Optimisation optimise_all(const CompareConfig& cfg, const fs::path& dir, Progres
                     true);
       progress.end_line();
       o.runs.push_back(std::move(rec));
-      detail::write_curves(dir, o.runs, gait);
-      detail::write_best(dir, cfg, o.runs, names, ev.backend(), gait);
+      report::write_compare_curves(dir, setup, o.runs);
+      report::write_compare_best(
+          dir, setup, o.runs, names,
+          [&](const std::string& a, std::uint64_t s) { return cfg.run_config_json(optim::parse_algorithm(a), s); },
+          [&](const std::vector<double>& x) { return ev.backend().describe(x); });
     }
     if (g_compare_stop) break;
   }
   o.failures = ev.failures();
-  detail::write_plot(dir, cfg, o.runs, gait);
-  detail::write_tables(dir, cfg, o.runs, nullptr, gait, o.interrupted || g_compare_stop);
-  detail::write_summary(dir, cfg, o.runs, nullptr, gait, o.interrupted || g_compare_stop, progress.elapsed(), o.failures);
+  report::write_compare_plot(dir, setup, o.runs);
+  report::write_compare_tables(dir, setup, o.runs, nullptr, o.interrupted || g_compare_stop);
+  report::write_compare_summary(dir, setup, o.runs, nullptr, o.interrupted || g_compare_stop, progress.elapsed(), o.failures);
   return o;  // the evaluation simulators stop here
 }
 
+/// The table rows of a protocol's summaries.
+std::vector<report::ProtocolRow> rows_of(const std::vector<fitness::ProtocolSummary>& summaries) {
+  std::vector<report::ProtocolRow> rows;
+  for (const auto& s : summaries)
+    rows.push_back({s.trials, s.errors, s.falls, s.finished, s.mean_time_s, s.mean_speed_mps, s.x_f_min, s.x_f_max});
+  return rows;
+}
+
 /// The straight and turn test protocols on each algorithm's best walk (and the base walk).
-TestResults run_tests(const CompareConfig& cfg, const fs::path& dir, Progress& progress) {
-  TestResults tests;
+CompareTests run_tests(const CompareConfig& cfg, const fs::path& dir, Progress& progress) {
+  CompareTests tests;
   const auto table = walk_engine::load_parameter_table(fitness::resolve_config_path(cfg.objective.value("parameter_space", std::string())));
   const auto base = fitness::load_gait_file(cfg.objective.value("base", std::string("configs/walk/default.json")), table);
   const auto& cp = cfg.protocol;
   const auto sp = fitness::protocol_params(fitness::Protocol::Straight, cp.trials, cp.angles_deg, cp.distance, cp.time_limit, cp.seed);
   const auto tp = fitness::protocol_params(fitness::Protocol::Turn, cp.trials, cp.angles_deg, cp.distance, cp.time_limit, cp.seed);
-  tests.straight_params = sp;
-  tests.turn_params = tp;
+  tests.straight_setup = {sp.distance, sp.trials, sp.seed, {}};
+  tests.turn_setup = {tp.turn_distance, tp.trials, tp.seed, tp.angles};
   std::vector<ProtocolJob> jobs;
   auto add = [&](const std::string& label, const walk_engine::WalkParameters& w) {
     tests.labels.push_back(label);
@@ -256,7 +286,7 @@ TestResults run_tests(const CompareConfig& cfg, const fs::path& dir, Progress& p
     json pj = fitness::protocol_json(job.params, s);
     pj["complete"] = job.complete;
     const bool straight = job.params.protocol == fitness::Protocol::Straight;
-    (straight ? tests.straight : tests.turn)[job.label] = s;
+    (straight ? tests.straight : tests.turn)[job.label] = rows_of(s);
     (straight ? tests.straight_json : tests.turn_json)[job.label] = pj;
   }
   return tests;
@@ -277,11 +307,12 @@ int run_compare(const CompareOptions& a) {
   const StopOnSignal stop_on_signal;
   Progress progress;
   Optimisation o = optimise_all(cfg, dir, progress);
-  std::optional<TestResults> tests;
+  std::optional<CompareTests> tests;
   if (gait && cfg.protocol.trials > 0 && !g_compare_stop) tests = run_tests(cfg, dir, progress);
   const bool interrupted = o.interrupted || g_compare_stop;
-  detail::write_tables(dir, cfg, o.runs, tests ? &*tests : nullptr, gait, interrupted);
-  detail::write_summary(dir, cfg, o.runs, tests ? &*tests : nullptr, gait, interrupted, progress.elapsed(), o.failures);
+  const report::CompareSetup setup = setup_of(cfg);
+  report::write_compare_tables(dir, setup, o.runs, tests ? &*tests : nullptr, interrupted);
+  report::write_compare_summary(dir, setup, o.runs, tests ? &*tests : nullptr, interrupted, progress.elapsed(), o.failures);
   logger("compare")->info("{}: {} runs, results in {} (tables.md, curves.csv, compare_fitness.png, summary.json){}",
                           interrupted ? "interrupted" : "finished", o.runs.size(), dir.string(),
                           o.failures ? ", evaluation failures: " + std::to_string(o.failures) : "");

@@ -1,4 +1,4 @@
-#include "experiment/compare_output.hpp"
+#include "gaitswarm/report/compare_output.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,52 +9,48 @@
 
 #include "gaitswarm/common/log.hpp"
 #include "gaitswarm/common/run_files.hpp"
-#include "gaitswarm/problem/problem.hpp"
 #include "gaitswarm/report/plots.hpp"
 
-namespace gaitswarm::experiment::detail {
+namespace gaitswarm::report {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string fmt(double v, int prec) {
+std::string fixed(double v, int prec) {
   if (!std::isfinite(v)) return "-";
   std::ostringstream os;
   os << std::fixed << std::setprecision(prec) << v;
   return os.str();
 }
 
-// ---- outputs -----------------------------------------------------------------------------
-
-void write_curves(const fs::path& dir, const std::vector<RunRecord>& runs, bool gait) {
+void write_compare_curves(const fs::path& dir, const CompareSetup& setup, const std::vector<CompareRun>& runs) {
   std::ostringstream os;
   os << "algorithm,seed,evaluations,best_so_far_fitness\n";
   os << std::setprecision(17);  // round-trips: the same value as best_<algorithm>.json
   for (const auto& r : runs)
     for (const auto& [e, c] : r.trace)
-      if (std::isfinite(c)) os << optim::to_string(r.algorithm) << "," << r.seed << "," << e << "," << to_fitness(c, gait) << "\n";
+      if (std::isfinite(c)) os << r.algorithm << "," << r.seed << "," << e << "," << pso::from_cost(setup.sense(), c) << "\n";
   gaitswarm::atomic_write_file(dir / "curves.csv", os.str());
 }
 
 namespace {
 
 /// Best-so-far fitness of one run after `e` evaluations (the last batch that ended at or before e).
-std::optional<double> value_at(const RunRecord& r, std::int64_t e, bool gait) {
+std::optional<double> value_at(const CompareRun& r, std::int64_t e, pso::Sense sense) {
   std::optional<double> v;
   for (const auto& [ev, c] : r.trace) {
     if (ev > e) break;
-    if (std::isfinite(c)) v = to_fitness(c, gait);
+    if (std::isfinite(c)) v = pso::from_cost(sense, c);
   }
   return v;
 }
 
 }  // namespace
 
-/// Mean / min / max over seeds on a common grid, one gnuplot data block per algorithm; runs the
-/// plot. Returns the algorithms plotted.
-std::vector<std::string> write_plot(const fs::path& dir, const CompareConfig& cfg, const std::vector<RunRecord>& runs,
-                                    bool gait) {
-  const std::int64_t budget = cfg.max_evaluations;
+std::vector<std::string> write_compare_plot(const fs::path& dir, const CompareSetup& setup,
+                                            const std::vector<CompareRun>& runs) {
+  const bool gait = setup.gait;
+  const std::int64_t budget = setup.max_evaluations;
   const std::int64_t step = std::max<std::int64_t>(1, budget / 300);
   std::ostringstream dat, csv;
   csv << "algorithm,evaluations,mean_best_so_far_fitness,min,max,runs\n";
@@ -62,12 +58,11 @@ std::vector<std::string> write_plot(const fs::path& dir, const CompareConfig& cf
   csv << std::setprecision(10);
   std::vector<std::string> plotted;
   double lo = INFINITY;
-  for (const auto a : cfg.algorithms) {
-    std::vector<const RunRecord*> rs;
+  for (const auto& name : setup.algorithms) {
+    std::vector<const CompareRun*> rs;
     for (const auto& r : runs)
-      if (r.algorithm == a && !r.trace.empty()) rs.push_back(&r);
+      if (r.algorithm == name && !r.trace.empty()) rs.push_back(&r);
     if (rs.empty()) continue;
-    const std::string name = optim::to_string(a);
     dat << "# " << name << "\n";
     for (std::int64_t e = step;; e = std::min(e + step, budget)) {
       double sum = 0, mn = INFINITY, mx = -INFINITY;
@@ -76,7 +71,7 @@ std::vector<std::string> write_plot(const fs::path& dir, const CompareConfig& cf
         // A finished run's best stays what it was (CLPSO's schedule may end before the budget);
         // an interrupted run leaves the mean where it stopped.
         if (!r->complete && r->trace.back().first < e) continue;
-        if (auto v = value_at(*r, e, gait)) {
+        if (auto v = value_at(*r, e, setup.sense())) {
           sum += *v;
           mn = std::min(mn, *v);
           mx = std::max(mx, *v);
@@ -105,8 +100,8 @@ std::vector<std::string> write_plot(const fs::path& dir, const CompareConfig& cf
      << "set linetype 4 lc rgb '#e69f00'\nset linetype 5 lc rgb '#d55e00'\nset linetype 6 lc rgb '#0072b2'\n"
      << "set linetype 7 lc rgb '#000000'\nset linetype 8 lc rgb '#cc79a7'\n"
      << "set output 'compare_fitness.png'\n"
-     << "set title 'Best-so-far " << (gait ? "gait fitness (" + cfg.objective.value("fitness", std::string("F1")) + ")" : cfg.objective.value("function", std::string()) + " cost")
-     << ", mean over " << cfg.seeds.size() << " seed(s); band = min..max'\n"
+     << "set title 'Best-so-far " << (gait ? "gait fitness (" + setup.fitness + ")" : setup.function + " cost")
+     << ", mean over " << setup.seeds << " seed(s); band = min..max'\n"
      << "set xlabel 'evaluations'\nset ylabel '" << (gait ? "best-so-far fitness (higher is better)" : "best-so-far cost (lower is better)") << "'\n"
      << "set key " << (gait ? "bottom right" : "top right") << "\nset grid\n"
      << "set xrange [0:" << budget << "]\n"
@@ -118,18 +113,19 @@ std::vector<std::string> write_plot(const fs::path& dir, const CompareConfig& cf
      << "linecolor i+1 title word(names, i+1)\n";
   gaitswarm::atomic_write_file(dir / "compare_fitness.gp", gp.str());
   try {
-    report::run_gnuplot("gnuplot", dir, "compare_fitness.gp");
+    run_gnuplot("gnuplot", dir, "compare_fitness.gp");
   } catch (const std::runtime_error&) {
     logger("compare")->warn("gnuplot failed (see {}); the data is in curves_mean.csv", (dir / "gnuplot.log").string());
   }
   return plotted;
 }
 
-/// best_<algorithm>.json: the best run over the seeds, in the shape of train's best.json.
-void write_best(const fs::path& dir, const CompareConfig& cfg, const std::vector<RunRecord>& runs,
-                const std::vector<std::string>& names, const agent_client::FitnessBackend& backend, bool gait) {
-  for (const auto a : cfg.algorithms) {
-    const RunRecord* best = nullptr;
+void write_compare_best(const fs::path& dir, const CompareSetup& setup, const std::vector<CompareRun>& runs,
+                        const std::vector<std::string>& names,
+                        const std::function<json(const std::string&, std::uint64_t)>& run_config,
+                        const std::function<json(const std::vector<double>&)>& describe) {
+  for (const auto& a : setup.algorithms) {
+    const CompareRun* best = nullptr;
     json seeds = json::array();
     for (const auto& r : runs) {
       if (r.algorithm != a) continue;
@@ -138,17 +134,19 @@ void write_best(const fs::path& dir, const CompareConfig& cfg, const std::vector
     }
     if (!best) continue;
     json params = json::object();
-    const std::vector<std::string> fallback = problem::default_names(best->best.position.size());
-    for (std::size_t d = 0; d < best->best.position.size(); ++d)
-      params[d < names.size() ? names[d] : fallback[d]] = best->best.position[d];
+    for (std::size_t d = 0; d < best->best.position.size(); ++d) {
+      std::string fallback = std::to_string(d);
+      fallback.insert(fallback.begin(), 'x');  // x0..x(D-1), as problem::default_names
+      params[d < names.size() ? names[d] : fallback] = best->best.position[d];
+    }
     char date[32];
     const std::time_t t = std::time(nullptr);
     std::tm tm{};
     gmtime_r(&t, &tm);
     std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    json j = {{"algorithm", optim::to_string(a)},
-              {"objective", cfg.objective.value("function", std::string())},
-              {"fitness", to_fitness(best->best.cost, gait)},
+    json j = {{"algorithm", a},
+              {"objective", setup.function},
+              {"fitness", pso::from_cost(setup.sense(), best->best.cost)},
               {"cost", best->best.cost},
               {"parameters", params},
               {"position", best->best.position},
@@ -158,9 +156,9 @@ void write_best(const fs::path& dir, const CompareConfig& cfg, const std::vector
               {"seeds", seeds},
               {"complete", best->complete},
               {"date", date},
-              {"config", cfg.run_config_json(a, best->seed)}};
-    if (json d = backend.describe(best->best.position); !d.is_null()) j["describe"] = std::move(d);
-    gaitswarm::atomic_write_file(dir / ("best_" + optim::to_string(a) + ".json"), j.dump(2) + "\n");
+              {"config", run_config(a, best->seed)}};
+    if (json d = describe(best->best.position); !d.is_null()) j["describe"] = std::move(d);
+    gaitswarm::atomic_write_file(dir / ("best_" + a + ".json"), j.dump(2) + "\n");
   }
 }
 
@@ -172,12 +170,12 @@ struct AlgorithmStats {
   std::int64_t evaluations = 0;
 };
 
-AlgorithmStats stats_of(const std::vector<RunRecord>& runs, optim::Algorithm a, bool gait) {
+AlgorithmStats stats_of(const std::vector<CompareRun>& runs, const std::string& a, pso::Sense sense) {
   AlgorithmStats s;
   std::vector<double> v;
   for (const auto& r : runs)
     if (r.algorithm == a && r.best.valid()) {
-      v.push_back(to_fitness(r.best.cost, gait));
+      v.push_back(pso::from_cost(sense, r.best.cost));
       s.evaluations += r.evaluations;
     }
   s.runs = static_cast<int>(v.size());
@@ -210,27 +208,27 @@ const std::map<std::string, double> kPaperBest = {{"pclpso", 5.86}, {"cmaes", 4.
 
 }  // namespace
 
-void write_tables(const fs::path& dir, const CompareConfig& cfg, const std::vector<RunRecord>& runs, const TestResults* t,
-                  bool gait, bool interrupted) {
+void write_compare_tables(const fs::path& dir, const CompareSetup& setup, const std::vector<CompareRun>& runs,
+                          const CompareTests* t, bool interrupted) {
+  const bool gait = setup.gait;
   std::ostringstream md;
-  md << "# gaitswarm compare: " << fs::path(cfg.source).filename().string() << "\n\n";
+  md << "# gaitswarm compare: " << fs::path(setup.source).filename().string() << "\n\n";
   if (interrupted) md << "**Interrupted**: the tables hold what was done before the stop.\n\n";
-  md << "## Optimisation (" << cfg.max_evaluations << " evaluations per run, population " << cfg.population << ", "
-     << cfg.seeds.size() << " seed(s))\n\n";
+  md << "## Optimisation (" << setup.max_evaluations << " evaluations per run, population " << setup.population << ", "
+     << setup.seeds << " seed(s))\n\n";
   md << "| algorithm | runs | best " << (gait ? "fitness" : "cost") << " mean ± sd | min | max |"
      << (gait ? " paper's best F1 (Fig. 8A) |" : "") << "\n";
   md << "|---|---|---|---|---|" << (gait ? "---|" : "") << "\n";
-  for (const auto a : cfg.algorithms) {
-    const auto s = stats_of(runs, a, gait);
-    const std::string name = optim::to_string(a);
-    md << "| " << name << " | " << s.runs << " | " << fmt(s.mean, 4) << " ± " << fmt(s.sd, 4) << " | " << fmt(s.min, 4)
-       << " | " << fmt(s.max, 4) << " |";
-    if (gait) md << " " << (kPaperBest.count(name) ? fmt(kPaperBest.at(name), 2) : "—") << " |";
+  for (const auto& name : setup.algorithms) {
+    const auto s = stats_of(runs, name, setup.sense());
+    md << "| " << name << " | " << s.runs << " | " << fixed(s.mean, 4) << " ± " << fixed(s.sd, 4) << " | " << fixed(s.min, 4)
+       << " | " << fixed(s.max, 4) << " |";
+    if (gait) md << " " << (kPaperBest.count(name) ? fixed(kPaperBest.at(name), 2) : "—") << " |";
     md << "\n";
   }
   if (t && !t->labels.empty()) {
-    const auto& sp = t->straight_params;
-    md << "\n## Straight " << fmt(sp.distance, 1) << " m (Table 2), " << sp.trials << " trials each, trial seed " << sp.seed
+    md << "\n## Straight " << fixed(t->straight_setup.distance, 1) << " m (Table 2), " << t->straight_setup.trials
+       << " trials each, trial seed " << t->straight_setup.seed
        << "\n\n";
     md << "| walk | trials | errors | falls | finished | mean time (s) | mean speed (m/s) | x_f range (mm) | paper time (s) | "
           "paper speed (m/s) |\n|---|---|---|---|---|---|---|---|---|---|\n";
@@ -238,23 +236,22 @@ void write_tables(const fs::path& dir, const CompareConfig& cfg, const std::vect
       auto it = t->straight.find(l);
       if (it == t->straight.end() || it->second.empty()) continue;
       const auto& e = it->second.front();
-      const std::string xf = e.x_f_min ? fmt(*e.x_f_min * 1000, 1) + " .. " + fmt(*e.x_f_max * 1000, 1) : "-";
+      const std::string xf = e.x_f_min ? fixed(*e.x_f_min * 1000, 1) + " .. " + fixed(*e.x_f_max * 1000, 1) : "-";
       const auto paper = kPaperTable2.find(l);
       md << "| " << l << " | " << e.trials << " | " << e.errors << " | " << e.falls << " | " << e.finished << " | "
-         << (e.finished > 0 ? fmt(e.mean_time_s, 2) : "-") << " | " << (e.finished > 0 ? fmt(e.mean_speed_mps, 3) : "-")
-         << " | " << xf << " | " << (paper != kPaperTable2.end() ? fmt(paper->second.first, 2) : "—") << " | "
-         << (paper != kPaperTable2.end() ? fmt(paper->second.second, 2) : "—") << " |\n";
+         << (e.finished > 0 ? fixed(e.mean_time_s, 2) : "-") << " | " << (e.finished > 0 ? fixed(e.mean_speed_mps, 3) : "-")
+         << " | " << xf << " | " << (paper != kPaperTable2.end() ? fixed(paper->second.first, 2) : "—") << " | "
+         << (paper != kPaperTable2.end() ? fixed(paper->second.second, 2) : "—") << " |\n";
     }
-    const auto& tp = t->turn_params;
-    md << "\n## Turn to a target " << fmt(tp.turn_distance, 1) << " m away (Table 3): mean time to the target (s), "
-       << tp.trials << " trials per angle; (falls, not finished) when not zero\n\n";
+    md << "\n## Turn to a target " << fixed(t->turn_setup.distance, 1) << " m away (Table 3): mean time to the target (s), "
+       << t->turn_setup.trials << " trials per angle; (falls, not finished) when not zero\n\n";
     md << "| angle |";
     for (const auto& l : t->labels) md << " " << l << " |";
     md << "\n|---|";
     for (std::size_t i = 0; i < t->labels.size(); ++i) md << "---|";
     md << "\n";
-    for (std::size_t ai = 0; ai < tp.angles.size(); ++ai) {
-      const int deg = static_cast<int>(std::lround(tp.angles[ai] * 180 / std::numbers::pi));
+    for (std::size_t ai = 0; ai < t->turn_setup.angles.size(); ++ai) {
+      const int deg = static_cast<int>(std::lround(t->turn_setup.angles[ai] * 180 / std::numbers::pi));
       md << "| " << deg << "° |";
       for (const auto& l : t->labels) {
         auto it = t->turn.find(l);
@@ -263,7 +260,7 @@ void write_tables(const fs::path& dir, const CompareConfig& cfg, const std::vect
           continue;
         }
         const auto& e = it->second[ai];
-        md << " " << (e.finished > 0 ? fmt(e.mean_time_s, 2) : "-");
+        md << " " << (e.finished > 0 ? fixed(e.mean_time_s, 2) : "-");
         const int nf = e.trials - e.finished;
         if (e.falls > 0 || nf > 0) md << " (" << e.falls << ", " << nf << ")";
         md << " |";
@@ -273,39 +270,39 @@ void write_tables(const fs::path& dir, const CompareConfig& cfg, const std::vect
     md << "\nThe paper's Table 3 (100 trials per angle):\n\n| angle | pclpso | cmaes | cfo | ga |\n|---|---|---|---|---|\n";
     for (const int deg : {30, 45, 60, 90}) {
       md << "| " << deg << "° |";
-      for (const char* a : {"pclpso", "cmaes", "cfo", "ga"}) md << " " << fmt(kPaperTable3.at(a).at(deg), 2) << " |";
+      for (const char* a : {"pclpso", "cmaes", "cfo", "ga"}) md << " " << fixed(kPaperTable3.at(a).at(deg), 2) << " |";
       md << "\n";
     }
   }
   gaitswarm::atomic_write_file(dir / "tables.md", md.str());
 }
 
-void write_summary(const fs::path& dir, const CompareConfig& cfg, const std::vector<RunRecord>& runs, const TestResults* t,
-                   bool gait, bool interrupted, double elapsed, int failures) {
-  json j = {{"config", cfg.raw}, {"objective", cfg.objective.value("function", std::string())}, {"interrupted", interrupted},
-            {"elapsed_s", elapsed}, {"failed_evaluation_attempts", failures}, {"max_evaluations", cfg.max_evaluations}};
+void write_compare_summary(const fs::path& dir, const CompareSetup& setup, const std::vector<CompareRun>& runs,
+                           const CompareTests* t, bool interrupted, double elapsed, int failures) {
+  json j = {{"config", setup.raw}, {"objective", setup.function}, {"interrupted", interrupted},
+            {"elapsed_s", elapsed}, {"failed_evaluation_attempts", failures}, {"max_evaluations", setup.max_evaluations}};
   json rs = json::array();
   for (const auto& r : runs)
-    rs.push_back({{"algorithm", optim::to_string(r.algorithm)},
+    rs.push_back({{"algorithm", r.algorithm},
                   {"seed", r.seed},
                   {"evaluations", r.evaluations},
-                  {"best_fitness", r.best.valid() ? json(to_fitness(r.best.cost, gait)) : json(nullptr)},
+                  {"best_fitness", r.best.valid() ? json(pso::from_cost(setup.sense(), r.best.cost)) : json(nullptr)},
                   {"best_evaluation", r.best.origin},
                   {"wall_s", r.wall_s},
                   {"failed_evaluations", r.failed_evaluations},
                   {"complete", r.complete}});
   j["runs"] = rs;
   json al = json::object();
-  for (const auto a : cfg.algorithms) {
-    const auto s = stats_of(runs, a, gait);
+  for (const auto& a : setup.algorithms) {
+    const auto s = stats_of(runs, a, setup.sense());
     if (s.runs == 0) continue;
-    al[optim::to_string(a)] = {{"runs", s.runs},
+    al[a] = {{"runs", s.runs},
                                {"best_fitness_mean", s.mean},
                                {"best_fitness_sd", s.sd},
                                {"best_fitness_min", s.min},
                                {"best_fitness_max", s.max},
                                {"evaluations", s.evaluations},
-                               {"best_file", "best_" + optim::to_string(a) + ".json"}};
+                               {"best_file", "best_" + a + ".json"}};
   }
   j["algorithms"] = al;
   if (t) {
@@ -321,4 +318,4 @@ void write_summary(const fs::path& dir, const CompareConfig& cfg, const std::vec
   gaitswarm::atomic_write_file(dir / "summary.json", j.dump(2) + "\n");
 }
 
-}  // namespace gaitswarm::experiment::detail
+}  // namespace gaitswarm::report
