@@ -17,7 +17,8 @@ extern char** environ;
 
 namespace gaitswarm::experiment {
 
-OwnSimulator::OwnSimulator(const std::string& physics, std::chrono::seconds timeout) {
+OwnSimulator::OwnSimulator(const std::string& physics, const std::filesystem::path& executable,
+                           std::chrono::seconds timeout) {
   // One directory per simulator of this process: a counter, not the object's address (two workers'
   // simulators, allocated in their threads' malloc arenas, had the same low address bits and so
   // shared a port file and log, and one's exit removed the other's files).
@@ -27,7 +28,8 @@ OwnSimulator::OwnSimulator(const std::string& physics, std::chrono::seconds time
   std::filesystem::remove_all(dir_);  // a stale one of an earlier process with this pid
   std::filesystem::create_directories(dir_);
   const auto port_file = dir_ / "ports.json";
-  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::string self =
+      executable.empty() ? std::filesystem::read_symlink("/proc/self/exe").string() : executable.string();
   std::vector<std::string> args{self, "sim", "--agent-port", "0", "--server-port", "0", "--port-file",
                                 port_file.string(), "--training", "--physics", physics};
   std::vector<char*> argv;

@@ -7,7 +7,7 @@ if(TARGET gaitswarm::walk_engine)
     DEPS gaitswarm::fitness nlohmann_json::nlohmann_json)
   gaitswarm_test(gaitswarm_fitness_integration_tests
     SOURCES episode_integration_test.cpp
-    DEPS gaitswarm::fitness nlohmann_json::nlohmann_json
+    DEPS gaitswarm::fitness gaitswarm::experiment nlohmann_json::nlohmann_json
     LABELS integration TIMEOUT 300)
   add_dependencies(gaitswarm_fitness_integration_tests gaitswarm)
 endif()

@@ -1,93 +1,35 @@
 // Integration: the episode runner against a real `gaitswarm sim` process (label integration).
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
 #include "gaitswarm/walk_engine/parameter_files.hpp"
 #include "gaitswarm/walk_engine/parameters.hpp"
 
-#include <chrono>
-#include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
-#include <thread>
+#include <string>
 
+#include "gaitswarm/experiment/own_simulator.hpp"
 #include "gaitswarm/fitness/backend.hpp"
 #include "gaitswarm/fitness/episode.hpp"
-
-extern char** environ;
 
 namespace gaitswarm::fitness {
 namespace {
 
+/// A `gaitswarm sim --training` of this build on free ports (experiment::OwnSimulator, as the
+/// commands start theirs), and episode options for it.
 class SimServer {
  public:
-  explicit SimServer(const std::string& physics = "exact") {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("gaitswarm-fitness-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter_++));
-    std::filesystem::create_directories(dir_);
-    const std::string port_file = (dir_ / "ports.json").string();
-    std::vector<std::string> args{GAITSWARM_BINARY, "sim",        "--agent-port", "0", "--server-port",
-                                  "0",              "--port-file", port_file,     "--training",
-                                  "--physics",      physics};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    const std::string log = (dir_ / "sim.log").string();
-    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-    if (posix_spawn(&pid_, GAITSWARM_BINARY, &fa, nullptr, argv.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&fa);
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (pid_ > 0 && std::chrono::steady_clock::now() < deadline) {
-      std::ifstream in(port_file);
-      if (in) {
-        try {
-          const auto j = nlohmann::json::parse(in);
-          agent_port_ = j.at("agent_port").get<int>();
-          monitor_port_ = j.at("monitor_port").get<int>();
-          return;
-        } catch (const std::exception&) {
-        }
-      }
-      int status = 0;
-      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        return;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling the child's port file
-    }
-  }
-  ~SimServer() {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGKILL);
-      int status = 0;
-      ::waitpid(pid_, &status, 0);
-    }
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-  }
-  bool ok() const { return agent_port_ > 0; }
+  explicit SimServer(const std::string& physics = "exact") : sim_(physics, GAITSWARM_BINARY) {}
+  bool ok() const { return sim_.agent_port() > 0; }
   RunnerOptions options() const {
     RunnerOptions o;
-    o.agent.port = static_cast<std::uint16_t>(agent_port_);
-    o.trainer.port = static_cast<std::uint16_t>(monitor_port_);
+    o.agent.port = static_cast<std::uint16_t>(sim_.agent_port());
+    o.trainer.port = static_cast<std::uint16_t>(sim_.monitor_port());
     o.agent.sync_mode = true;
     o.fitness.episode.settle_time = 0.5;
     return o;
   }
 
  private:
-  static inline int counter_ = 0;
-  pid_t pid_ = -1;
-  int agent_port_ = 0, monitor_port_ = 0;
-  std::filesystem::path dir_;
+  experiment::OwnSimulator sim_;
 };
 
 TEST(EpisodeIntegration, ShortF1EpisodeAgainstTheSimulator) {

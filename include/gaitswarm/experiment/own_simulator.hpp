@@ -1,7 +1,7 @@
 #pragma once
 // A `gaitswarm sim --training` child process on free ports, for the client commands (walk, eval)
-// run without --host. Stopped (SIGTERM, then SIGKILL) on destruction; its log goes to a file in
-// a private temporary directory, removed with it.
+// run without --host, compare's workers and the test protocols. Stopped (SIGTERM, then SIGKILL)
+// on destruction; its log goes to a file in a private temporary directory, removed with it.
 #include <sys/types.h>
 
 #include <chrono>
@@ -12,10 +12,12 @@ namespace gaitswarm::experiment {
 
 class OwnSimulator {
  public:
-  /// Starts `<this executable> sim --agent-port 0 --server-port 0 --training --physics <physics>`
-  /// and waits until it has written its port file. Throws std::runtime_error if it exits or does
-  /// not bind within `timeout`.
-  explicit OwnSimulator(const std::string& physics = "exact", std::chrono::seconds timeout = std::chrono::seconds(20));
+  /// Starts `<executable> sim --agent-port 0 --server-port 0 --training --physics <physics>` and
+  /// waits until it has written its port file; an empty `executable` is this one
+  /// (/proc/self/exe: the gaitswarm commands), a test names the gaitswarm it was built with.
+  /// Throws std::runtime_error if it exits or does not bind within `timeout`.
+  explicit OwnSimulator(const std::string& physics = "exact", const std::filesystem::path& executable = {},
+                        std::chrono::seconds timeout = std::chrono::seconds(20));
   ~OwnSimulator();
   OwnSimulator(const OwnSimulator&) = delete;
   OwnSimulator& operator=(const OwnSimulator&) = delete;
