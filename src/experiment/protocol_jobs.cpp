@@ -24,7 +24,7 @@ fitness::RunnerOptions runner_options(const fitness::FitnessConfig& fc, int robo
 
 void run_protocol_jobs(std::vector<ProtocolJob>& jobs, const std::string& fitness_file, const std::string& physics,
                        int workers, const std::atomic<bool>& stop, const std::function<void(int, int)>& progress,
-                       const std::optional<fitness::GaitSwitch>& gait_switch) {
+                       const std::optional<fitness::GaitSwitch>& gait_switch, const std::filesystem::path& executable) {
   if (jobs.empty()) return;
   auto log = logger("compare");
   const fitness::FitnessConfig fc = fitness::load_fitness_config(fitness_file);
@@ -42,7 +42,7 @@ void run_protocol_jobs(std::vector<ProtocolJob>& jobs, const std::string& fitnes
       runner.reset();
       sim.reset();
       try {
-        sim = std::make_unique<OwnSimulator>(physics);
+        sim = std::make_unique<OwnSimulator>(physics, executable);
         runner = std::make_unique<fitness::EpisodeRunner>(runner_options(fc, jobs.front().walk.robot_type, *sim, gait_switch));
         if (auto err = runner->connect()) {
           log->error("test worker {}: cannot connect: {}", index, err->message);

@@ -19,10 +19,11 @@ namespace gaitswarm::experiment {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-Supervisor::Supervisor(fs::path dir, std::vector<std::string> token_args, const std::atomic<int>& interrupted)
+Supervisor::Supervisor(fs::path dir, std::vector<std::string> token_args, const std::atomic<int>& interrupted,
+                       const fs::path& executable)
     : dir_(std::move(dir)),
       token_args_(std::move(token_args)),
-      exe_(fs::read_symlink("/proc/self/exe")),
+      exe_(executable.empty() ? fs::read_symlink("/proc/self/exe") : executable),
       interrupted_(interrupted) {
   fs::create_directories(dir_ / "logs");
 }

@@ -318,7 +318,7 @@ int run_train(const TrainOptions& a) {
 
   std::signal(SIGINT, on_train_signal);
   std::signal(SIGTERM, on_train_signal);
-  Supervisor sup(dir, token_args, g_signal);
+  Supervisor sup(dir, token_args, g_signal, a.executable);
   Topology t(config, sup);
   try {
     start_simulators(sup, t, config, dir);

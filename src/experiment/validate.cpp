@@ -180,7 +180,7 @@ fs::path validate_stage(const fs::path& stage_dir, const ValidateOptions& o) {
                         log->info("validation: {}/{} trials", done, total);
                         logged = done;
                       }
-                    }, sw);
+                    }, sw, o.executable);
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     if (!jobs[i].complete || jobs[i].records.size() != static_cast<std::size_t>(o.trials * angles))
       throw std::runtime_error("validation of " + stage_dir.string() + ": " + jobs[i].label +

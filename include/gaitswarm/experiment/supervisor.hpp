@@ -33,8 +33,10 @@ struct Proc {
 
 class Supervisor {
  public:
-  /// `interrupted` ends the start-up waits (Ctrl-C). Creates dir/logs.
-  Supervisor(std::filesystem::path dir, std::vector<std::string> token_args, const std::atomic<int>& interrupted);
+  /// `interrupted` ends the start-up waits (Ctrl-C). Creates dir/logs. `executable` runs the
+  /// processes whose Proc::exe is empty; empty: this executable (/proc/self/exe).
+  Supervisor(std::filesystem::path dir, std::vector<std::string> token_args, const std::atomic<int>& interrupted,
+             const std::filesystem::path& executable = {});
 
   /// Starts `p` (again): daemons get --listen, --resume (if `resume`) and the token arguments.
   /// Throws std::runtime_error when fork fails.

@@ -15,6 +15,7 @@ struct TrainOptions {
   std::string token_file;  ///< shared secret; empty: $GAITSWARM_TOKEN, else a new RUN/token
   std::string status;      ///< IP:PORT of the master's status page; empty: none
   int max_restarts = 50;   ///< restarts allowed per process
+  std::string executable;  ///< the gaitswarm the processes run; empty: this executable
 };
 
 /// Trains one run to its end. Returns the exit code: 0 when the master finished cleanly, 1 when

@@ -32,6 +32,7 @@ struct ValidateOptions {
   bool include_base = false;
   double switch_turn_rate = 0.3;  ///< the switch of the stage's objective (fitness::GaitSwitch)
   double switch_blend_s = 0.5;
+  std::filesystem::path executable;  ///< the gaitswarm whose `sim` the trials run on; empty: this one
 };
 
 /// Reads "validate" of a layered stage: {"candidates": N, "trials": N, "protocol":
