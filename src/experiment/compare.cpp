@@ -8,10 +8,8 @@
 #include <cmath>
 #include <csignal>
 #include <ctime>
-#include <fstream>
 #include <iostream>
 #include <optional>
-#include <sstream>
 
 #include "gaitswarm/common/error.hpp"
 #include "gaitswarm/common/log.hpp"
@@ -22,6 +20,7 @@
 #include "gaitswarm/experiment/train_progress.hpp"
 #include "gaitswarm/fitness/gait_files.hpp"
 #include "gaitswarm/report/compare_output.hpp"
+#include "gaitswarm/report/csv.hpp"
 #include "gaitswarm/walk_engine/parameter_files.hpp"
 
 namespace gaitswarm::experiment {
@@ -111,22 +110,16 @@ int replot(const CompareConfig& cfg, const fs::path& dir) {
     rec.complete = r.at("complete").get<bool>();
     runs.push_back(rec);
   }
-  std::ifstream in(dir / "curves.csv");
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string alg, seed, ev, fit;
-    std::getline(ss, alg, ',');
-    std::getline(ss, seed, ',');
-    std::getline(ss, ev, ',');
-    std::getline(ss, fit, ',');
+  // curves.csv by report's reader: a torn last line (a copy cut short) is dropped, rows of
+  // another width are skipped; no file, no curves.
+  const fs::path file = dir / "curves.csv";
+  const report::CsvTable curves = fs::exists(file) ? report::read_csv(file) : report::CsvTable{};
+  const auto alg = curves.column("algorithm"), seed = curves.column("seed"), ev = curves.column("evaluations"),
+             fit = curves.column("best_so_far_fitness");
+  for (const auto& row : curves.rows)
     for (auto& r : runs)
-      if (r.algorithm == alg && r.seed == std::stoull(seed)) {
-        const double f = std::stod(fit);
-        r.trace.emplace_back(std::stoll(ev), pso::to_cost(sense_of(gait), f));
-      }
-  }
+      if (alg && seed && ev && fit && r.algorithm == row[*alg] && r.seed == std::stoull(row[*seed]))
+        r.trace.emplace_back(std::stoll(row[*ev]), pso::to_cost(sense_of(gait), std::stod(row[*fit])));
   report::write_compare_plot(dir, setup_of(cfg), runs);
   logger("compare")->info("replotted {} runs into {}", runs.size(), (dir / "compare_fitness.png").string());
   return 0;

@@ -1,6 +1,6 @@
 // `gaitswarm compare` in process on a benchmark function (sphere: a run takes milliseconds):
 // the curves, best files, tables and summary agree with each other and with the objective, and
-// --replot redraws the mean curves from curves.csv alone.
+// --replot redraws the mean curves from curves.csv alone, also when its last line is torn.
 #include "gaitswarm/experiment/compare.hpp"
 
 #include <gtest/gtest.h>
@@ -119,6 +119,15 @@ TEST_F(Compare, ReplotRedrawsTheMeanCurvesFromCurvesCsv) {
   EXPECT_NE(mean.find("\ncmaes,200,"), std::string::npos) << mean;
   fs::remove(out() / "curves_mean.csv");
   fs::remove(out() / "curves_mean.dat");
+  ASSERT_EQ(run(sphere(), /*replot=*/true), 0);
+  EXPECT_EQ(read_file(out() / "curves_mean.csv"), mean);
+}
+
+TEST_F(Compare, ReplotSurvivesATornLastLine) {
+  ASSERT_EQ(run(sphere()), 0);
+  const std::string mean = read_file(out() / "curves_mean.csv");
+  // A comparison killed while rewriting curves.csv by hand, or a copy cut short.
+  atomic_write_file(out() / "curves.csv", read_file(out() / "curves.csv") + "pso,2,19");
   ASSERT_EQ(run(sphere(), /*replot=*/true), 0);
   EXPECT_EQ(read_file(out() / "curves_mean.csv"), mean);
 }
