@@ -4,8 +4,8 @@
 #   PREFIX_joint_speed.png  left hip, knee and ankle pitch: the speed the plan asks for
 #                           (target(k+1) - target(k)) / 0.02, the commanded velocity and the
 #                           measured one ((q(k+1) - q(k)) / 0.02), with the +-6.14 rad/s limit;
-#   PREFIX_swing.png        left foot x and sole height, planned (Eqs. 16-17) vs measured (FK);
-#   PREFIX_com_zmp.png      planned vs measured COM (FK), planned ZMP and measured COP, x and y.
+#   PREFIX_swing.png,       left foot x and sole height, and COM/ZMP, x and y: planned vs
+#   PREFIX_com_zmp.png      measured (plot_telemetry.sh).
 #
 #   bench/walk_engine/plot_gait.sh HARNESS PARAMS PREFIX [physics] [t0] [t1] [extra harness args...]
 #
@@ -49,35 +49,6 @@ do for [j = 0:2] {
        6.14 w l dt 2 lc rgb "black" t "limit", -6.14 w l dt 2 lc rgb "black" notitle
 }
 unset multiplot
-unset title
-
-# Telemetry columns (bench/walk_engine/plot_walk.sh): 1 t, 2 phase, 3 support, 5-6 planned COM,
-# 7-8 planned ZMP, 9-10 measured COP, 12 swing z, 16 left foot x planned, 20-21 measured COM,
-# 22 left foot x measured, 29 left sole height measured.
-set terminal pngcairo size 1000,700 font ",10" noenhanced
-set output "${prefix}_swing.png"
-set multiplot layout 2,1 title "$name ($physics physics): left foot, planned (Eqs. 16-17) vs measured (FK)"
-set xrange [$t0:$t1]
-set datafile missing "nan"
-set ylabel "x (m)"
-plot "$dir/walk.csv" skip 1 u 1:16 w l lw 2 t "left foot x planned", "" skip 1 u 1:22 w lp pt 7 ps 0.5 t "left foot x measured"
-set ylabel "z (m)"
-set xlabel "time (s)"
-plot "$dir/walk.csv" skip 1 u 1:(\$3==1 ? \$12 : 0) w l lw 2 t "left sole height planned", \
-     "" skip 1 u 1:29 w lp pt 7 ps 0.5 t "left sole height measured"
-unset multiplot
-set output "${prefix}_com_zmp.png"
-set multiplot layout 2,1 title "$name ($physics physics): planned vs measured COM, planned ZMP, measured COP (plan frame)"
-set xlabel ""
-set ylabel "x (m)"
-plot "$dir/walk.csv" skip 1 u 1:5 w l lw 2 t "COM planned", "" skip 1 u 1:20 w lp pt 7 ps 0.4 t "COM measured (FK)", \
-     "" skip 1 u 1:(\$2==2 && abs(\$7-\$5) < 0.1 ? \$7 : NaN) w l lw 2 t "ZMP planned (single support)", \
-     "" skip 1 u 1:9 w lp pt 6 ps 0.5 t "COP measured (FSR)"
-set ylabel "y (m)"
-set xlabel "time (s)"
-plot "$dir/walk.csv" skip 1 u 1:6 w l lw 2 t "COM planned", "" skip 1 u 1:21 w lp pt 7 ps 0.4 t "COM measured (FK)", \
-     "" skip 1 u 1:(\$2==2 && abs(\$8-\$6) < 0.1 ? \$8 : NaN) w l lw 2 t "ZMP planned (single support)", \
-     "" skip 1 u 1:10 w lp pt 6 ps 0.5 t "COP measured (FSR)"
-unset multiplot
 EOF
+"$(dirname "$0")/plot_telemetry.sh" "$dir/walk.csv" "$prefix" "$name ($physics physics)" "$t0" "$t1"
 echo "plot_gait: ${prefix}_joint_speed.png ${prefix}_swing.png ${prefix}_com_zmp.png"

@@ -21,55 +21,17 @@ run --forward 0 --side 0.1 --time 10 --distance 100 --csv "$dir/side.csv"
 run --forward 0 --turn 1.0 --time 10 --distance 100 --csv "$dir/turn.csv"
 run --turn 0.8 --path "f:4,t:2,f:3,r:2,f:3" --time 20 --distance 100 --csv "$dir/path.csv"
 
-# Columns (header of the CSV): 1 t, 2 phase, 3 support (0 left, 1 right), 4 step, 5-6 planned COM,
-# 7-8 planned ZMP, 9-10 measured COP, 11 swing x, 12 swing z, 13-15 torso (world), 16-19 planned
-# feet, 20-21 measured COM (FK), 22-25 measured feet (FK), 26 yaw estimate, 27 true yaw,
-# 28 saturated-joint mask, 29-30 measured sole heights.
-# Window of the COM/ZMP and swing plots: steady walking after the start ramp.
-t0=4.0
-t1=5.2
+# Window of the COM/ZMP and swing plots: steady walking after the start ramp (the swing plot
+# shows the left foot over two steps).
+"$(dirname "$0")/plot_telemetry.sh" "$dir/straight.csv" "$img/walk" \
+  "Straight walk, configs/walk/default.json ($physics physics)" 4.0 5.2 4.8
 
+# Columns: see plot_telemetry.sh (13-14 torso x, y; 27 true yaw).
 gnuplot <<EOF
-set terminal pngcairo size 1000,700 font ",10"
-set datafile missing "nan"
-stats [$t0:$t1] "$dir/straight.csv" skip 1 u 1:5 name "CX" nooutput
-stats [$t0:$t1] "$dir/straight.csv" skip 1 u 1:6 name "CY" nooutput
-set output "$img/walk_com_zmp.png"
-set multiplot layout 2,1 title "Straight walk, configs/walk/default.json ($physics physics): planned vs measured COM and ZMP (plan frame)"
-set xrange [$t0:$t1]
-set grid
-set key outside right
-set ylabel "x (m)"
-set yrange [CX_min_y-0.03:CX_max_y+0.03]
-plot "$dir/straight.csv" skip 1 u 1:5 w l lw 2 t "COM planned", \
-     "" skip 1 u 1:20 w lp pt 7 ps 0.4 t "COM measured (FK)", \
-     "" skip 1 u 1:(\$2==2 && abs(\$7-\$5) < 0.1 ? \$7 : NaN) w l lw 2 t "ZMP planned (single support, Eq. 2)", \
-     "" skip 1 u 1:9 w lp pt 6 ps 0.5 t "COP measured (FSR)"
-set ylabel "y (m)"
-set xlabel "time (s)"
-set yrange [CY_min_y-0.1:CY_max_y+0.1]
-plot "$dir/straight.csv" skip 1 u 1:6 w l lw 2 t "COM planned", \
-     "" skip 1 u 1:21 w lp pt 7 ps 0.4 t "COM measured (FK)", \
-     "" skip 1 u 1:(\$2==2 && abs(\$8-\$6) < 0.1 ? \$8 : NaN) w l lw 2 t "ZMP planned (single support, Eq. 2)", \
-     "" skip 1 u 1:10 w lp pt 6 ps 0.5 t "COP measured (FSR)"
-unset multiplot
-
-set autoscale y
-set output "$img/walk_swing.png"
-set multiplot layout 2,1 title "Left foot over two steps (swing while the right foot supports): planned (Eqs. 16-17) vs measured (FK)"
-set xrange [$t0:$t0+0.8]
-set ylabel "x (m)"
-set xlabel ""
-plot "$dir/straight.csv" skip 1 u 1:16 w l lw 2 t "left foot x planned", \
-     "" skip 1 u 1:22 w lp pt 7 ps 0.5 t "left foot x measured",
-set ylabel "z (m)"
-set xlabel "time (s)"
-plot "$dir/straight.csv" skip 1 u 1:(\$3==1 ? \$12 : 0) w l lw 2 t "left sole height planned", \
-     "" skip 1 u 1:29 w lp pt 7 ps 0.5 t "left sole height measured"
-unset multiplot
-
-set output "$img/walk_paths.png"
 set terminal pngcairo size 1000,900 font ",10"
+set datafile missing "nan"
+set grid
+set output "$img/walk_paths.png"
 set multiplot layout 2,2 title "Paths walked, torso position in the world (one trial each, $physics physics)"
 set autoscale xy
 set key inside top left box opaque
