@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
+#include <string>
 
 #include "gaitswarm/common/config.hpp"
 #include "gaitswarm/common/error.hpp"
@@ -17,9 +19,11 @@ namespace gaitswarm::agent_client {
 namespace {
 
 /// The box of the optimised parameters from the table, the init box `spread` x (upper - lower)
-/// around the base walk (clipped to the box), their names, the base walk as start point.
-problem::Description gait_description(const std::vector<walk_engine::ParameterSpec>& table,
-                                      const walk_engine::WalkParameters& base, double spread) {
+/// around the base walk (clipped to the box), their names, the base walk as start point; as
+/// details their units, the base's robot type and file, and the switch it is trained with.
+problem::Description gait_description(const optim::ObjectiveConfig& obj, const std::vector<walk_engine::ParameterSpec>& table,
+                                      const walk_engine::WalkParameters& base) {
+  const double spread = obj.init_spread;
   problem::Description d;
   d.names = walk_engine::table_names(table);  // the 13 of Table 1, then any extension rows
   const std::vector<double> start = walk_engine::to_vector(base, table);
@@ -32,6 +36,12 @@ problem::Description gait_description(const std::vector<walk_engine::ParameterSp
     d.init_box.upper.push_back(std::min(spec->upper, start[i] + half));
   }
   d.start_point = pso::Point(start.begin(), start.end());
+  std::map<std::string, std::string> units;
+  for (const auto& name : d.names)
+    units[name] = std::find_if(table.begin(), table.end(), [&](const auto& s) { return s.name == name; })->unit;
+  d.details = {{"units", units}, {"robot_type", base.robot_type}, {"base", obj.base}};
+  // The switch this set was trained with (the base is then the straight set).
+  if (obj.switch_from_base) d.details["switch"] = {{"turn_rate", obj.switch_turn_rate}, {"blend_s", obj.switch_blend_s}};
   return d;
 }
 
@@ -41,15 +51,7 @@ class NaoEpisodeBackend final : public FitnessBackend {
       : table_(walk_engine::load_parameter_table(fitness::resolve_config_path(config.run.objective.parameter_space))),
         base_(fitness::load_gait_file(config.run.objective.base, table_)),
         backend_(runner_options(config, sim, base_), base_, table_),
-        base_file_(config.run.objective.base),
-        problem_(gait_description(table_, base_, config.run.objective.init_spread)) {
-    if (const auto& obj = config.run.objective; obj.switch_from_base)
-      switch_ = {{"turn_rate", obj.switch_turn_rate}, {"blend_s", obj.switch_blend_s}};
-    for (const auto& name : problem_.names) {
-      const auto spec = std::find_if(table_.begin(), table_.end(), [&](const auto& s) { return s.name == name; });
-      units_[name] = spec->unit;
-    }
-  }
+        problem_(gait_description(config.run.objective, table_, base_)) {}
 
   const pso::SearchBox& box() const override { return problem_.box; }
   const pso::SearchBox& init_box() const override { return problem_.init_box; }
@@ -68,12 +70,7 @@ class NaoEpisodeBackend final : public FitnessBackend {
   std::optional<pso::Point> start_point() const override { return problem_.start_point; }
 
   nlohmann::json describe(std::span<const double> x) const override {
-    if (x.size() != problem_.box.dimension()) return nullptr;
-    nlohmann::json units = units_;
-    nlohmann::json d = {{"units", units}, {"robot_type", base_.robot_type}, {"base", base_file_}};
-    // The switch this set was trained with (the base is then the straight set).
-    if (!switch_.is_null()) d["switch"] = switch_;
-    return d;
+    return problem_.describe(x);
   }
 
  private:
@@ -89,10 +86,7 @@ class NaoEpisodeBackend final : public FitnessBackend {
   std::vector<walk_engine::ParameterSpec> table_;
   walk_engine::WalkParameters base_;
   fitness::NaoFitnessBackend backend_;
-  std::string base_file_;
   problem::Description problem_;
-  nlohmann::json switch_;  ///< {turn_rate, blend_s} with switch_from_base, else null
-  std::map<std::string, std::string> units_;
 };
 
 }  // namespace
@@ -101,7 +95,7 @@ problem::Description describe_gait(const problem::TrainConfig& config) {
   const auto& obj = config.run.objective;
   try {
     const auto table = walk_engine::load_parameter_table(fitness::resolve_config_path(obj.parameter_space));
-    return gait_description(table, fitness::load_gait_file(obj.base, table), obj.init_spread);
+    return gait_description(obj, table, fitness::load_gait_file(obj.base, table));
   } catch (const std::invalid_argument& e) {
     throw ConfigError(std::string("gait objective: ") + e.what());
   }

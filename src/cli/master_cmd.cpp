@@ -36,12 +36,11 @@ void add_master(CLI::App& app, int& exit_code) {
     o.port_file = a->port_file;
     o.problem = agent_client::describe_problem;
     if (!a->status.empty()) o.status_listen = listen_endpoint(a->status, "--status");
-    try {
-      std::shared_ptr<agent_client::FitnessBackend> backend = agent_client::make_backend(o.config);
-      o.parameter_names = backend->parameter_names();
-      o.describe = [backend](const std::vector<double>& x) { return backend->describe(x); };
-    } catch (const ConfigError&) {
-      // Backend not available on this host: best.json falls back to x0..x(D-1).
+    // Names and describe from the objective's description (its parameter table), no backend;
+    // not readable on this host: best.json falls back to x0..x(D-1).
+    if (const auto d = agent_client::describe_problem(o.config)) {
+      o.parameter_names = d->names;
+      o.describe = [d](const std::vector<double>& x) { return d->describe(x); };
     }
     net::asio::io_context io;
     net::asio::signal_set signals(io, SIGINT, SIGTERM);

@@ -46,12 +46,9 @@ int run_history(const HistoryOptions& a) {
       throw ConfigError(journal.string() + ": missing (the run has " + std::to_string(config.groups()) +
                         " groups; copy each group's journal from its swap's --state-dir)");
   }
-  std::vector<std::string> names;
-  try {
-    names = agent_client::make_backend(config)->parameter_names();
-  } catch (const ConfigError&) {
-    // Backend not available on this host: columns x0..x(D-1).
-  }
+  // Not readable on this host (the gait's parameter table): columns x0..x(D-1).
+  const auto d = agent_client::describe_problem(config);
+  const std::vector<std::string> names = d ? d->names : std::vector<std::string>{};
   const auto rows = master::write_history_csv(dir, names, config.run.objective.sense());
   logger("history")->info("{}: {} evaluations from {} group journals", (dir / "history.csv").string(), rows,
                           config.groups());

@@ -282,11 +282,8 @@ Supervision supervise(Supervisor& sup, Topology& t, const TrainOptions& a, const
 /// history.csv from the journals, and the run's result in the log.
 void finish_run(const problem::TrainConfig& config, const fs::path& dir) {
   auto log = logger("train");
-  std::vector<std::string> names;
-  try {
-    names = agent_client::make_backend(config)->parameter_names();
-  } catch (const ConfigError&) {
-  }
+  const auto d = agent_client::describe_problem(config);  // the names, without a backend
+  const std::vector<std::string> names = d ? d->names : std::vector<std::string>{};
   const auto rows = master::write_history_csv(dir, names, config.run.objective.sense());
   try {
     const auto best = nlohmann::json::parse(read_file(dir / "best.json"));

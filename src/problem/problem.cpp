@@ -22,7 +22,7 @@ std::optional<Description> describe_benchmark(const TrainConfig& config) noexcep
     if (o.is_gait()) return std::nullopt;
     const pso::BenchmarkFunction f(pso::parse_function_kind(o.function), static_cast<std::size_t>(o.dimension),
                                    o.rotated, o.rotation_seed);
-    return Description{f.box(), f.init_box(), default_names(f.dimension()), std::nullopt};
+    return Description{f.box(), f.init_box(), default_names(f.dimension()), std::nullopt, nullptr};
   } catch (const std::exception&) {
     return std::nullopt;
   }

@@ -89,6 +89,28 @@ TEST_F(NaoBackend, DescribeRecordsTheSwitchOfALayeredStage) {
   EXPECT_EQ(d.at("base"), "configs/walk/default.json");  // the straight set
 }
 
+TEST_F(NaoBackend, TheDescriptionNamesAndDescribesWithoutABackend) {
+  // What master, history and train read from describe_problem is what the backend says.
+  for (const bool layered : {false, true}) {
+    problem::TrainConfig c = gait_config(0.1);
+    c.run.objective.switch_from_base = layered;
+    c.run.objective.fitness = "configs/fitness/nowhere.json";  // only an evaluation reads it
+    const auto d = describe_problem(c);
+    ASSERT_TRUE(d.has_value());
+    c.run.objective.fitness = "configs/fitness/f1.json";
+    const auto b = make_backend(c);
+    EXPECT_EQ(d->names, b->parameter_names());
+    EXPECT_EQ(d->describe(*b->start_point()), b->describe(*b->start_point())) << layered;
+    EXPECT_EQ(d->describe(*b->start_point()).contains("switch"), layered);
+    EXPECT_TRUE(d->describe(std::vector<double>(3, 0.0)).is_null());
+  }
+  const auto sphere = describe_problem(problem::parse_train_config(
+      {{"algorithm", "pclpso"}, {"objective", {{"function", "sphere"}, {"dimension", 2}}}}, "test"));
+  ASSERT_TRUE(sphere.has_value());
+  EXPECT_EQ(sphere->names, (std::vector<std::string>{"x0", "x1"}));
+  EXPECT_TRUE(sphere->describe(std::vector<double>(2, 0.0)).is_null());  // a benchmark has no units
+}
+
 TEST_F(NaoBackend, MissingFileIsAConfigError) {
   auto c = gait_config(0.1);
   c.run.objective.fitness = "configs/fitness/missing.json";

@@ -10,7 +10,9 @@
 /// to the daemons by whoever starts them.
 
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,14 @@ struct Description {
   pso::SearchBox init_box;                ///< where particles are initialised
   std::vector<std::string> names;         ///< one per dimension (best.json, history CSV)
   std::optional<pso::Point> start_point;  ///< a known good point particle 0 starts from, if any
+  /// What best.json records of a point of the box besides its values ("describe": units,
+  /// robot type, base walk...); null: nothing.
+  nlohmann::json details;
+
+  /// `details` for a point of the box's dimension, null for any other.
+  nlohmann::json describe(std::span<const double> x) const {
+    return x.size() == box.dimension() ? details : nlohmann::json(nullptr);
+  }
 };
 
 /// The description of a config's objective; std::nullopt when it cannot be described here (an
