@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "gaitswarm/optim/pagmo_pso.hpp"
+#include "gaitswarm/optim/make_optimizer.hpp"
 #include "gaitswarm/optim/run_config.hpp"
 #include "gaitswarm/pso/benchmark_functions.hpp"
 #include "gaitswarm/pso/swarm.hpp"

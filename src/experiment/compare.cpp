@@ -18,6 +18,7 @@
 #include "gaitswarm/experiment/parallel_evaluator.hpp"
 #include "gaitswarm/experiment/protocol_jobs.hpp"
 #include "gaitswarm/experiment/train_progress.hpp"
+#include "gaitswarm/optim/make_optimizer.hpp"
 #include "gaitswarm/fitness/gait_files.hpp"
 #include "gaitswarm/report/compare_output.hpp"
 #include "gaitswarm/report/csv.hpp"

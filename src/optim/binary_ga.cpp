@@ -13,15 +13,6 @@
 
 namespace gaitswarm::optim {
 
-void GaParams::read(ConfigReader& r) {
-  r.read("population", population, 2, 100000);
-  r.read("bits_per_variable", bits_per_variable, 2, 30);
-  r.read("crossover", crossover, 0.0, 1.0);
-  r.read("mutation", mutation, 0.0, 1.0);
-  r.read("elites", elites, 0, 100000);
-  if (elites >= population) r.fail("elites", "must be below population");
-}
-
 namespace {
 
 using Genome = std::vector<std::uint8_t>;

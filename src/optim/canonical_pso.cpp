@@ -9,14 +9,6 @@
 
 namespace gaitswarm::optim {
 
-void PsoParams::read(ConfigReader& r) {
-  r.read("swarm_size", swarm_size, 1, 100000);
-  r.read("chi", chi, 0.0, 2.0);
-  r.read("c1", c1, 0.0, 4.0);
-  r.read("c2", c2, 0.0, 4.0);
-  r.read("vmax_fraction", vmax_fraction, 1e-9, 1.0);
-}
-
 namespace {
 
 class CanonicalPso final : public Optimizer {

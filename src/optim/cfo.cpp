@@ -11,17 +11,6 @@
 
 namespace gaitswarm::optim {
 
-void CfoParams::read(ConfigReader& r) {
-  r.read("probes_per_dimension", probes_per_dimension, 2, 1000);
-  r.read("alpha", alpha, 0.0, 10.0);
-  r.read("beta", beta, 0.0, 10.0);
-  r.read("g", g, 1e-9, 100.0);
-  r.read("gamma_start", gamma_start, 0.0, 1.0);
-  r.read("gamma_stop", gamma_stop, 0.0, 1.0);
-  r.read("gamma_step", gamma_step, 1e-9, 1.0);
-  if (gamma_stop < gamma_start) r.fail("gamma_stop", "must be >= gamma_start");
-}
-
 namespace {
 
 class Cfo final : public Optimizer {

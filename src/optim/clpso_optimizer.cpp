@@ -1,5 +1,5 @@
 // Ask-tell adapter of the single-process PCLPSO engine.
-#include "gaitswarm/optim/run_config.hpp"
+#include "gaitswarm/optim/make_optimizer.hpp"
 
 namespace gaitswarm::optim {
 

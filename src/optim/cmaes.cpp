@@ -12,11 +12,6 @@
 
 namespace gaitswarm::optim {
 
-void CmaesParams::read(ConfigReader& r) {
-  r.read("lambda", lambda, 0, 100000);
-  r.read("sigma_fraction", sigma_fraction, 1e-9, 1.0);
-}
-
 namespace {
 
 using Eigen::MatrixXd;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "gaitswarm/optim/pagmo_pso.hpp"
+#include "gaitswarm/optim/make_optimizer.hpp"
 #include "gaitswarm/optim/run_config.hpp"
 #include "gaitswarm/pso/benchmark_functions.hpp"
 

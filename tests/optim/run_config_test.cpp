@@ -1,3 +1,4 @@
+#include "gaitswarm/optim/make_optimizer.hpp"
 #include "gaitswarm/optim/run_config.hpp"
 
 #include <gtest/gtest.h>

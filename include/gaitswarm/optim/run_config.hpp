@@ -1,6 +1,8 @@
 #pragma once
 /// One optimisation run, as described by configs/bench/*.json and used by `gaitswarm train`
-/// (schema with examples: docs/pso.md). The single loader of that schema.
+/// (schema with examples: docs/pso.md). The single loader of that schema: plain values, library
+/// gaitswarm::optim_config, which the daemons read without the optimisers
+/// (make_optimizer.hpp, library gaitswarm::optim).
 ///
 ///   {
 ///     "algorithm": "pclpso",            // clpso | pclpso | pso | cmaes | ga | cfo
@@ -21,13 +23,16 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <memory>
 #include <string>
 
-#include "gaitswarm/optim/algorithms.hpp"
-#include "gaitswarm/optim/optimizer.hpp"
+#include "gaitswarm/optim/params.hpp"
 #include "gaitswarm/pso/params.hpp"
 #include "gaitswarm/pso/swarm.hpp"
+#include "gaitswarm/pso/types.hpp"
+
+namespace gaitswarm {
+class ConfigReader;
+}
 
 namespace gaitswarm::optim {
 
@@ -78,16 +83,5 @@ struct RunConfig {
 /// Reads a run config; unknown keys anywhere are errors. Throws ConfigError naming file and key.
 RunConfig read_run_config(ConfigReader& r);
 RunConfig load_run_config(const std::filesystem::path& file);
-
-/// The swarm engine configuration of a clpso/pclpso run over `box`/`init_box`.
-pso::SwarmConfig swarm_config(const RunConfig& c, const SearchBox& box, const SearchBox& init_box);
-
-/// The optimiser the config names, over `box` (init_box may equal box).
-std::unique_ptr<Optimizer> make_optimizer(const RunConfig& c, const SearchBox& box,
-                                          const SearchBox& init_box);
-
-/// Ask-tell adapter of pso::PclpsoEngine (clpso = 1 group).
-std::unique_ptr<Optimizer> make_clpso(const pso::SwarmConfig& c, std::uint64_t seed,
-                                      std::string name = "pclpso");
 
 }  // namespace gaitswarm::optim
