@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <sstream>
 #include <string>
 #include "support/files.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -24,9 +24,6 @@ using nlohmann::json;
 class HistoryCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() / ("gaitswarm_history_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
-    fs::create_directories(dir_);
     const json cfg = {{"algorithm", "pclpso"},
                       {"objective", {{"function", "rastrigin"}, {"dimension", 6}}},
                       {"max_evaluations", 240},
@@ -39,16 +36,14 @@ class HistoryCommand : public ::testing::Test {
         << slurp(dir_ / "train.log");
     ASSERT_TRUE(fs::exists(run_ / "history.csv"));
   }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
   /// Runs `gaitswarm ARGS` with output to dir_/LOG; returns the exit code.
   int gaitswarm(const std::string& args, const std::string& log) {
     const std::string cmd = "env -u GAITSWARM_TOKEN '" GAITSWARM_BINARY "' " + args + " > '" + (dir_ / log).string() + "' 2>&1";
     const int rc = std::system(cmd.c_str());
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
   }
-  fs::path dir_, run_;
+  gaitswarm::test::TempDir dir_{"history-it"};
+  fs::path run_;
 };
 
 TEST_F(HistoryCommand, WritesWhatTrainWroteFromTheJournals) {

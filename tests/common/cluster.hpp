@@ -13,7 +13,6 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <set>
 #include <string>
 #include <thread>
@@ -23,6 +22,7 @@
 #include "gaitswarm/agent_client/agent.hpp"
 #include "gaitswarm/master/master.hpp"
 #include "gaitswarm/slave_swap/swap.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gaitswarm::test {
 
@@ -58,9 +58,6 @@ class Cluster {
  public:
   explicit Cluster(const nlohmann::json& config)
       : config_(problem::parse_train_config(config, "test config")), work_(net::asio::make_work_guard(io_)) {
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() / ("gaitswarm_cluster_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
-    fs::create_directories(dir_);
     thread_ = std::thread([this] { io_.run(); });
   }
   ~Cluster() {
@@ -76,7 +73,6 @@ class Cluster {
     agents_.clear();  // the io thread is gone: destroying the daemons races with nothing
     swaps_.clear();
     master_.reset();
-    if (!::testing::Test::HasFailure()) fs::remove_all(dir_);
   }
   Cluster(const Cluster&) = delete;
   Cluster& operator=(const Cluster&) = delete;
@@ -186,7 +182,7 @@ class Cluster {
   pso::PbestEntry best() { return on_io([this] { return master_->best(); }); }
   std::string run_id() { return on_io([this] { return master_->run_id(); }); }
   const problem::TrainConfig& config() const { return config_; }
-  const fs::path& run_dir() const { return dir_; }
+  const fs::path& run_dir() const { return dir_.path(); }
   fs::path master_dir() const { return dir_ / "master"; }
 
   /// Checks the finished run: budget reached, each particle's journal holds iterations 0..n
@@ -232,7 +228,7 @@ class Cluster {
   net::asio::io_context io_;
   net::asio::executor_work_guard<net::asio::io_context::executor_type> work_;
   std::thread thread_;
-  fs::path dir_;
+  test::TempDir dir_{"cluster"};
   std::unique_ptr<master::Master> master_;
   std::map<int, std::unique_ptr<slave_swap::SwapDaemon>> swaps_;
   std::vector<std::unique_ptr<agent_client::Agent>> agents_;

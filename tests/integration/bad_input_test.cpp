@@ -12,13 +12,15 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <random>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "common/hostile_peer.hpp"
 #include "support/files.hpp"
+#include "support/process.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -30,45 +32,23 @@ using gaitswarm::test::wait_until;
 using namespace std::chrono_literals;
 
 
-/// A real `gaitswarm` child process with stdout and stderr in `log`; killed by the destructor.
+/// A real `gaitswarm` child process (test::Child) with stdout and stderr in `log`; stopped by the
+/// destructor (SIGTERM, then SIGKILL after 5 s).
 class Proc {
  public:
-  Proc(const std::vector<std::string>& args, fs::path log) : log_(std::move(log)) {
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      ::unsetenv("GAITSWARM_TOKEN");
-      std::freopen(log_.c_str(), "w", stderr);
-      std::freopen(log_.c_str(), "a", stdout);
-      std::vector<char*> argv;
-      static std::string bin = GAITSWARM_BINARY;
-      argv.push_back(bin.data());
-      std::vector<std::string> copy = args;
-      for (auto& a : copy) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      ::execv(GAITSWARM_BINARY, argv.data());
-      ::_exit(127);
-    }
+  Proc(std::vector<std::string> args, fs::path log) : log_(std::move(log)) {
+    args.insert(args.begin(), GAITSWARM_BINARY);
+    child_.emplace(args, log_);
   }
   ~Proc() {
-    if (pid_ > 0 && !exited_) {
-      ::kill(pid_, SIGTERM);
-      if (!wait_exit(5s)) {
-        ::kill(pid_, SIGKILL);
-        ::waitpid(pid_, nullptr, 0);
-      }
-    }
+    if (!child_->exited()) child_->stop(SIGTERM, 5s);
   }
   Proc(const Proc&) = delete;
   Proc& operator=(const Proc&) = delete;
 
-  bool wait_exit(std::chrono::milliseconds timeout) {
-    return wait_until([&] {
-      if (!exited_ && ::waitpid(pid_, &status_, WNOHANG) == pid_) exited_ = true;
-      return exited_;
-    }, timeout);
-  }
-  bool running() { return !wait_exit(0ms); }
-  int exit_code() const { return WIFEXITED(status_) ? WEXITSTATUS(status_) : -1; }
+  bool wait_exit(std::chrono::milliseconds timeout) { return child_->wait_exit(timeout); }
+  bool running() { return !child_->exited(); }
+  int exit_code() const { return child_->exit_code(); }
   std::string log() const { return slurp(log_); }
   bool log_has(const std::string& phrase, std::chrono::milliseconds timeout = 3000ms) const {
     return wait_until([&] { return log().find(phrase) != std::string::npos; }, timeout);
@@ -76,22 +56,14 @@ class Proc {
 
  private:
   fs::path log_;
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  int status_ = 0;
+  std::optional<gaitswarm::test::Child> child_;
 };
 
 class BadInput : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() / ("gaitswarm_bad_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
-    fs::create_directories(dir_);
-    std::ofstream(dir_ / "token") << kToken << "\n";
+    dir_.write("token", std::string(kToken) + "\n");
     ::chmod((dir_ / "token").c_str(), 0600);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
   }
   /// Waits for a port file the process writes; 0 on timeout.
   static int port_from(const fs::path& file, const std::string& key = "") {
@@ -120,7 +92,7 @@ class BadInput : public ::testing::Test {
     return dir_ / name;
   }
   static constexpr const char* kToken = "integration-bad-input-token-0123456789";
-  fs::path dir_;
+  gaitswarm::test::TempDir dir_{"bad-input"};
 };
 
 std::string hello_frame(const std::string& role, int group, const std::string& run = "", int version = 1) {

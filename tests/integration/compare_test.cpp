@@ -12,11 +12,12 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
+#include "support/process.hpp"
+#include "support/temp_dir.hpp"
 #include "support/wait.hpp"
 
 namespace {
@@ -33,14 +34,6 @@ struct CurvePoint {
 
 class CompareRun : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() / ("gaitswarm_compare_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
   int run(const std::string& args, const std::string& log_name) {
     const std::string cmd = "cd '" GAITSWARM_SOURCE_DIR "' && '" GAITSWARM_BINARY "' " + args + " > '" +
                             (dir_ / log_name).string() + "' 2>&1";
@@ -79,7 +72,7 @@ class CompareRun : public ::testing::Test {
     }
     return out;
   }
-  fs::path dir_;
+  gaitswarm::test::TempDir dir_{"compare-it"};
 };
 
 json gait_objective() {
@@ -236,22 +229,15 @@ TEST_F(CompareRun, InterruptWritesWhatIsDone) {
   // (SIGSTOP) before it can get far into the second, so the SIGINT it finds on SIGCONT always
   // interrupts work that is left (three runs of gait episodes): no race with the runs finishing.
   const fs::path cfg_file = write_config(cfg), out = dir_ / "out";
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string log = (dir_ / "compare.log").string();
-    if (std::freopen(log.c_str(), "w", stderr) == nullptr) ::_exit(126);
-    if (::chdir(GAITSWARM_SOURCE_DIR) != 0) ::_exit(126);
-    ::execl(GAITSWARM_BINARY, GAITSWARM_BINARY, "compare", cfg_file.c_str(), "--out", out.c_str(), nullptr);
-    ::_exit(127);
-  }
+  gaitswarm::test::Child child({GAITSWARM_BINARY, "compare", cfg_file.string(), "--out", out.string()},
+                               dir_ / "compare.log", GAITSWARM_SOURCE_DIR);
   const bool first_run_done = gaitswarm::test::wait_for([&] { return fs::exists(out / "curves.csv"); }, std::chrono::seconds(120),
                                                         std::chrono::milliseconds(1));
-  ::kill(pid, SIGSTOP);
-  ::kill(pid, SIGINT);
-  ::kill(pid, SIGCONT);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  child.signal(SIGSTOP);
+  child.signal(SIGINT);
+  child.signal(SIGCONT);
+  ASSERT_TRUE(child.wait_exit(std::chrono::seconds(240))) << text(dir_ / "compare.log");
+  const int status = child.status();
   ASSERT_TRUE(first_run_done) << text(dir_ / "compare.log");
   ASSERT_TRUE(WIFEXITED(status)) << text(dir_ / "compare.log");
   const json summary = read(out / "summary.json");

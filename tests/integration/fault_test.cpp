@@ -27,28 +27,20 @@
 #include <tuple>
 #include <vector>
 #include "support/files.hpp"
+#include "support/process.hpp"
 #include "support/wait.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using gaitswarm::test::Child;
 using gaitswarm::test::slurp;
 using gaitswarm::test::read_json;
 using gaitswarm::test::wait_for;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
-
-
-
-
-fs::path fresh_dir(const std::string& tag) {
-  std::random_device rd;
-  fs::path d = fs::temp_directory_path() / ("gaitswarm_fault_" + tag + "_" + std::to_string(::getpid()) + "_" +
-                                            std::to_string(rd()));
-  fs::create_directories(d);
-  return d;
-}
 
 json rastrigin_config(int groups, int agents, int period, int budget, double eval_cost_ms, double deadline_s) {
   json d = {{"eval_cost_ms", eval_cost_ms}, {"retry_s", 20}};
@@ -61,63 +53,13 @@ json rastrigin_config(int groups, int agents, int period, int budget, double eva
           {"distributed", d}};
 }
 
-/// A child process with stdout/stderr appended to `log`; killed (SIGKILL) if still running when
-/// destroyed.
-class Child {
- public:
-  Child(const std::vector<std::string>& argv, const fs::path& log, const fs::path& cwd = {}) {
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      ::setpgid(0, 0);
-      if (!cwd.empty() && ::chdir(cwd.c_str()) != 0) ::_exit(126);
-      const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-      if (fd >= 0) {
-        ::dup2(fd, 1);
-        ::dup2(fd, 2);
-      }
-      std::vector<char*> args;
-      for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-      args.push_back(nullptr);
-      ::execvp(args[0], args.data());
-      ::_exit(127);
-    }
-  }
-  ~Child() {
-    if (pid_ > 0 && !exited_) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, nullptr, 0);
-    }
-  }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-
-  pid_t pid() const { return pid_; }
-  bool exited() {
-    if (!exited_) {
-      int st = 0;
-      if (::waitpid(pid_, &st, WNOHANG) == pid_) {
-        exited_ = true;
-        status_ = st;
-      }
-    }
-    return exited_;
-  }
-  bool wait_exit(std::chrono::milliseconds timeout) { return wait_for([&] { return exited(); }, timeout); }
-  int exit_code() const { return WIFEXITED(status_) ? WEXITSTATUS(status_) : -1; }
-
- private:
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  int status_ = 0;
-};
-
 /// `gaitswarm train CONFIG --out DIR` under its supervisor (which restarts dead processes).
 class TrainRun {
  public:
   TrainRun(const json& cfg, const std::string& tag, std::vector<std::string> extra = {}, const fs::path& cwd = {})
-      : dir_(fresh_dir(tag)), run_(dir_ / "run") {
+      : dir_("fault-" + tag), run_(dir_ / "run") {
     std::ofstream(dir_ / "config.json") << cfg.dump(2);
-    std::vector<std::string> argv = {"env", "-u", "GAITSWARM_TOKEN", GAITSWARM_BINARY, "train",
+    std::vector<std::string> argv = {GAITSWARM_BINARY, "train",
                                      (dir_ / "config.json").string(), "--out", run_.string()};
     argv.insert(argv.end(), extra.begin(), extra.end());
     child_.emplace(argv, dir_ / "train.log", cwd);
@@ -130,7 +72,6 @@ class TrainRun {
     kill_children(SIGCONT);
     kill_children(SIGKILL);  // nothing may outlive the test
     child_.reset();
-    if (!::testing::Test::HasFailure()) fs::remove_all(dir_);
   }
 
   bool wait_exit(std::chrono::milliseconds timeout) { return child_->wait_exit(timeout); }
@@ -158,7 +99,8 @@ class TrainRun {
   const fs::path& run_dir() const { return run_; }
 
  private:
-  fs::path dir_, run_;
+  gaitswarm::test::TempDir dir_;
+  fs::path run_;
   std::optional<Child> child_;
 };
 
@@ -348,7 +290,7 @@ class Cluster {
     std::string master_ip = "127.0.0.1";
     std::vector<double> slowdowns;  ///< one agent per entry
   };
-  Cluster(const json& cfg, const std::string& tag, Layout layout) : dir_(fresh_dir(tag)), layout_(std::move(layout)) {
+  Cluster(const json& cfg, const std::string& tag, Layout layout) : dir_("fault-" + tag), layout_(std::move(layout)) {
     std::ofstream(dir_ / "config.json") << cfg.dump(2);
     std::ofstream(dir_ / "token") << "fault-test-token-0123456789abcdef\n";
     fs::permissions(dir_ / "token", fs::perms::owner_read | fs::perms::owner_write);
@@ -359,14 +301,14 @@ class Cluster {
     const std::string token = (dir_ / "token").string(), bin = GAITSWARM_BINARY;
     master_.emplace(with(layout_.master_prefix,
                          {bin, "master", "--config", (dir_ / "config.json").string(), "--listen",
-                          layout_.master_ip + ":0", "--out", dir_.string(), "--port-file",
+                          layout_.master_ip + ":0", "--out", dir_.path().string(), "--port-file",
                           (dir_ / "master.port").string(), "--token-file", token}),
                     dir_ / "master.log");
     const auto master_port = read_port(dir_ / "master.port");
     if (!master_port) return;
     swap_.emplace(with(layout_.swap_prefix,
                        {bin, "swap", "--master", layout_.master_ip + ":" + *master_port, "--group", "0",
-                        "--state-dir", dir_.string(), "--port-file", (dir_ / "swap_g0.port").string(), "--retry",
+                        "--state-dir", dir_.path().string(), "--port-file", (dir_ / "swap_g0.port").string(), "--retry",
                         "20", "--token-file", token}),
                   dir_ / "swap.log");
     const auto swap_port = read_port(dir_ / "swap_g0.port");
@@ -385,7 +327,6 @@ class Cluster {
     agents_.clear();
     swap_.reset();
     master_.reset();
-    if (!::testing::Test::HasFailure()) fs::remove_all(dir_);
   }
 
   bool started() const { return started_; }
@@ -413,11 +354,11 @@ class Cluster {
   }
   std::string logs() const {
     std::string all;
-    for (const auto& e : fs::directory_iterator(dir_))
+    for (const auto& e : fs::directory_iterator(dir_.path()))
       if (e.path().extension() == ".log") all += "---- " + e.path().filename().string() + "\n" + slurp(e.path());
     return all;
   }
-  const fs::path& dir() const { return dir_; }
+  const fs::path& dir() const { return dir_.path(); }
 
  private:
   std::optional<std::string> read_port(const fs::path& f) const {
@@ -429,7 +370,7 @@ class Cluster {
       return std::nullopt;
     return port;
   }
-  fs::path dir_;
+  gaitswarm::test::TempDir dir_;
   Layout layout_;
   std::optional<Child> master_, swap_;
   std::vector<std::unique_ptr<Child>> agents_;

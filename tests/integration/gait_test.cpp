@@ -10,11 +10,12 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -23,14 +24,6 @@ using nlohmann::json;
 
 class GaitRun : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() / ("gaitswarm_gait_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
   /// Runs `gaitswarm <args>` from the source tree (configs/ found there); returns the exit code.
   int run(const std::string& args, const std::string& log_name) {
     const std::string cmd = "cd '" GAITSWARM_SOURCE_DIR "' && env -u GAITSWARM_TOKEN '" GAITSWARM_BINARY "' " + args +
@@ -49,7 +42,7 @@ class GaitRun : public ::testing::Test {
     s << in.rdbuf();
     return s.str();
   }
-  fs::path dir_;
+  gaitswarm::test::TempDir dir_{"gait-it"};
 };
 
 TEST_F(GaitRun, EvalStraightProtocolOfTheDefaultWalk) {

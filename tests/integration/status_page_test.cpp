@@ -10,10 +10,12 @@
 #include <cmath>
 #include <functional>
 #include <nlohmann/json.hpp>
-#include <random>
+#include <optional>
 #include <regex>
 
 #include "../support/browser.hpp"
+#include "support/process.hpp"
+#include "support/temp_dir.hpp"
 #include "support/wait.hpp"
 
 namespace {
@@ -66,48 +68,22 @@ HttpReply http_get(std::uint16_t port, const std::string& path) {
 class StatusRun : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() / ("gaitswarm_status_it_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
-    fs::create_directories(dir_);
     const json cfg = {{"algorithm", "pclpso"},
                       {"objective", {{"function", "rastrigin"}, {"dimension", 10}}},
                       {"max_evaluations", kBudget},
                       {"seed", 5},
                       {"swarm", {{"groups", 2}, {"agents_per_group", 3}, {"exchange_period", 2}}},
                       {"distributed", {{"eval_cost_ms", 20.0}, {"retry_s", 20}}}};
-    std::ofstream(dir_ / "config.json") << cfg.dump(2);
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      ::setpgid(0, 0);
-      ::unsetenv("GAITSWARM_TOKEN");
-      const std::string log = (dir_ / "train.log").string();
-      if (!std::freopen(log.c_str(), "w", stderr) || !std::freopen(log.c_str(), "a", stdout)) ::_exit(126);
-      ::execl(GAITSWARM_BINARY, GAITSWARM_BINARY, "train", (dir_ / "config.json").c_str(), "--out", run().c_str(),
-              "--status", "127.0.0.1:0", static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
+    dir_.write("config.json", cfg.dump(2));
+    child_.emplace(std::vector<std::string>{GAITSWARM_BINARY, "train", (dir_ / "config.json").string(), "--out",
+                                            run().string(), "--status", "127.0.0.1:0"},
+                   dir_ / "train.log");
   }
   void TearDown() override {
-    if (pid_ > 0 && !exited_) {
-      ::kill(pid_, SIGINT);
-      if (!wait_exit(30s)) {
-        ::kill(-pid_, SIGKILL);
-        ::waitpid(pid_, nullptr, 0);
-      }
-    }
-    ::kill(-pid_, SIGKILL);  // nothing of the run may outlive the test
-    if (!HasFailure()) fs::remove_all(dir_);
+    if (!child_->exited()) child_->stop(SIGINT, 30s);
+    ::kill(-child_->pid(), SIGKILL);  // nothing of the run may outlive the test
   }
-  bool wait_exit(std::chrono::milliseconds timeout) {
-    return wait_for([&] {
-      int st = 0;
-      if (!exited_ && ::waitpid(pid_, &st, WNOHANG) == pid_) {
-        exited_ = true;
-        status_ = st;
-      }
-      return exited_;
-    }, timeout);
-  }
+  bool wait_exit(std::chrono::milliseconds timeout) { return child_->wait_exit(timeout); }
   fs::path run() const { return dir_ / "run"; }
   std::string log() const { return slurp(dir_ / "train.log"); }
   std::uint16_t status_port() {
@@ -120,10 +96,8 @@ class StatusRun : public ::testing::Test {
   }
 
   static constexpr int kBudget = 1500;
-  fs::path dir_;
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  int status_ = 0;
+  gaitswarm::test::TempDir dir_{"status-it"};
+  std::optional<gaitswarm::test::Child> child_;
 };
 
 std::optional<json> status_json(std::uint16_t port) {
@@ -209,15 +183,14 @@ TEST_F(StatusRun, JsonAndPageShowTheRunningTraining) {
 
   // The run still finishes normally, and its result is the page's last best (or better).
   ASSERT_TRUE(wait_exit(120s)) << log();
-  EXPECT_TRUE(WIFEXITED(status_) && WEXITSTATUS(status_) == 0) << log();
+  EXPECT_EQ(child_->exit_code(), 0) << log();
   const json best = json::parse(slurp(run() / "best.json"));
   EXPECT_EQ(best["stop_reason"], "evaluation budget");
   EXPECT_LE(best["cost"].get<double>(), after->at("best_fitness").get<double>());
 }
 
 TEST(StatusFlag, BadAddressIsAConfigError) {
-  const fs::path dir = fs::temp_directory_path() / ("gaitswarm_status_bad_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const gaitswarm::test::TempDir dir("status-bad");
   std::ofstream(dir / "c.json") << json{{"algorithm", "pclpso"},
                                         {"objective", {{"function", "sphere"}, {"dimension", 2}}},
                                         {"max_evaluations", 10},
@@ -228,7 +201,6 @@ TEST(StatusFlag, BadAddressIsAConfigError) {
                                       dir / "out", dir / "err", 60s);
   EXPECT_EQ(st, 2) << slurp(dir / "err");
   EXPECT_NE(slurp(dir / "err").find("--status"), std::string::npos) << slurp(dir / "err");
-  fs::remove_all(dir);
 }
 
 }  // namespace

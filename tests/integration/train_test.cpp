@@ -12,12 +12,13 @@
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <set>
 #include <sstream>
 #include <thread>
 #include <vector>
 #include "support/files.hpp"
+#include "support/process.hpp"
+#include "support/temp_dir.hpp"
 #include "support/wait.hpp"
 
 namespace {
@@ -35,54 +36,24 @@ using namespace std::chrono_literals;
 
 class TrainRun {
  public:
-  TrainRun(int groups, int agents, int period, int budget, double eval_cost_ms) {
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() / ("gaitswarm_it_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
-    fs::create_directories(dir_);
+  TrainRun(int groups, int agents, int period, int budget, double eval_cost_ms) : run_(dir_ / "run") {
     const json cfg = {{"algorithm", "pclpso"},
                       {"objective", {{"function", "rastrigin"}, {"dimension", 10}}},
                       {"max_evaluations", budget},
                       {"seed", 7},
                       {"swarm", {{"groups", groups}, {"agents_per_group", agents}, {"exchange_period", period}}},
                       {"distributed", {{"eval_cost_ms", eval_cost_ms}, {"retry_s", 20}}}};
-    std::ofstream(dir_ / "config.json") << cfg.dump(2);
-    run_ = dir_ / "run";
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      ::unsetenv("GAITSWARM_TOKEN");
-      const std::string log = (dir_ / "train.log").string();
-      std::freopen(log.c_str(), "w", stderr);
-      std::freopen(log.c_str(), "a", stdout);
-      ::execl(GAITSWARM_BINARY, GAITSWARM_BINARY, "train", (dir_ / "config.json").c_str(), "--out", run_.c_str(),
-              static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
+    dir_.write("config.json", cfg.dump(2));
+    child_.emplace(std::vector<std::string>{GAITSWARM_BINARY, "train", (dir_ / "config.json").string(), "--out", run_.string()},
+                   dir_ / "train.log");
   }
   ~TrainRun() {
-    if (pid_ > 0 && !exited_) {
-      ::kill(pid_, SIGINT);
-      if (!wait_exit(20s)) {
-        kill_children(SIGKILL);
-        ::kill(pid_, SIGKILL);
-        ::waitpid(pid_, nullptr, 0);
-      }
-    }
+    if (!child_->exited() && !child_->stop(SIGINT, 20s)) kill_children(SIGKILL);
     kill_children(SIGKILL);  // nothing may outlive the test
-    if (!::testing::Test::HasFailure()) fs::remove_all(dir_);
   }
 
-  bool wait_exit(std::chrono::milliseconds timeout) {
-    return wait_for([&] {
-      if (exited_) return true;
-      int st = 0;
-      if (::waitpid(pid_, &st, WNOHANG) == pid_) {
-        exited_ = true;
-        status_ = st;
-      }
-      return exited_;
-    }, timeout);
-  }
-  int exit_code() const { return WIFEXITED(status_) ? WEXITSTATUS(status_) : -1; }
+  bool wait_exit(std::chrono::milliseconds timeout) { return child_->wait_exit(timeout); }
+  int exit_code() const { return child_->exit_code(); }
 
   std::optional<json> progress() const { return read_json(run_ / "progress.json"); }
   std::uint64_t evaluations() const {
@@ -107,10 +78,9 @@ class TrainRun {
   const fs::path& run_dir() const { return run_; }
 
  private:
-  fs::path dir_, run_;
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  int status_ = 0;
+  gaitswarm::test::TempDir dir_{"train-it"};
+  fs::path run_;
+  std::optional<gaitswarm::test::Child> child_;
 };
 
 struct Journals {
@@ -196,27 +166,11 @@ TEST(Train, SurvivesKillNineOfSwapAgentAndMaster) {
   expect_results(r, kGroups, kAgents, kBudget);
 }
 
-/// Runs `gaitswarm ARGS...` to its end (at most `timeout`, then SIGKILL); its exit code, or -1
-/// if it had to be killed. stdout and stderr go to `log`.
-int run_gaitswarm(const std::vector<std::string>& args, const fs::path& log, std::chrono::milliseconds timeout) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::unsetenv("GAITSWARM_TOKEN");
-    std::freopen(log.c_str(), "w", stderr);
-    std::freopen(log.c_str(), "a", stdout);
-    std::vector<char*> argv{const_cast<char*>(GAITSWARM_BINARY)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(GAITSWARM_BINARY, argv.data());
-    ::_exit(127);
-  }
-  int st = 0;
-  if (!wait_for([&] { return ::waitpid(pid, &st, WNOHANG) == pid; }, timeout)) {
-    ::kill(pid, SIGKILL);
-    ::waitpid(pid, nullptr, 0);
-    return -1;
-  }
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+/// Runs `gaitswarm ARGS...` to its end (at most `timeout`, then stopped); its exit code, or -1
+/// if it had to be stopped. stdout and stderr go to `log`.
+int run_gaitswarm(std::vector<std::string> args, const fs::path& log, std::chrono::milliseconds timeout) {
+  args.insert(args.begin(), GAITSWARM_BINARY);
+  return gaitswarm::test::run(args, log, log, timeout);
 }
 
 /// The files a resume of a finished run must leave as they are.

@@ -24,6 +24,7 @@
 #include "sim/sim_process.hpp"
 #include "sim/trace_replay.hpp"
 #include "support/rcssserver3d.hpp"
+#include "support/traces.hpp"
 
 namespace {
 
@@ -34,24 +35,9 @@ using gaitswarm::sim::testing::parse_frame;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
-struct Record {
-  std::optional<std::string> recv, sent, trainer;
-};
+using Record = gaitswarm::test::TraceRecord;
 
-std::vector<Record> load(const std::string& name) {
-  std::ifstream in(std::string(GAITSWARM_FIXTURES_DIR) + "/traces/" + name + ".jsonl");
-  std::vector<Record> out;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty()) continue;
-    const auto j = nlohmann::json::parse(line);
-    Record r;
-    if (j.at("recv").is_string()) r.recv = j["recv"].get<std::string>();
-    if (j.at("sent").is_string()) r.sent = j["sent"].get<std::string>();
-    if (j.contains("trainer") && j["trainer"].is_string()) r.trainer = j["trainer"].get<std::string>();
-    out.push_back(std::move(r));
-  }
-  return out;
-}
+std::vector<Record> load(const std::string& name) { return gaitswarm::test::fixture_trace(name); }
 
 /// The public traces, by name (the repeats/ subdirectory holds second runs of three of them).
 std::vector<std::string> public_traces() {

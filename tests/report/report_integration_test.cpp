@@ -12,12 +12,12 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <regex>
 #include <sstream>
 #include <thread>
 
 #include "../support/browser.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -51,9 +51,8 @@ std::string g6(double v) {
 class ReportRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    std::random_device rd;
-    dir_ = new fs::path(fs::temp_directory_path() / ("gaitswarm_report_it_" + std::to_string(::getpid()) + "_" + std::to_string(rd())));
-    fs::create_directories(*dir_);
+    temp_ = new gaitswarm::test::TempDir("report-it");
+    dir_ = new fs::path(temp_->path());
     const json cfg = {{"algorithm", "pclpso"},
                       {"objective", {{"function", "rastrigin"}, {"dimension", 10}}},
                       {"max_evaluations", 400},
@@ -65,8 +64,8 @@ class ReportRun : public ::testing::Test {
                         *dir_ / "train.out", *dir_ / "train.log", 180s);
   }
   static void TearDownTestSuite() {
-    if (!::testing::UnitTest::GetInstance()->Failed()) fs::remove_all(*dir_);
     delete dir_;
+    delete temp_;
   }
   void SetUp() override {
     ASSERT_EQ(train_status_, 0) << slurp(*dir_ / "train.log");
@@ -112,6 +111,7 @@ class ReportRun : public ::testing::Test {
   }
 
  private:
+  static inline gaitswarm::test::TempDir* temp_ = nullptr;  ///< the suite's run, removed after its last test
   static inline fs::path* dir_ = nullptr;
   static inline int train_status_ = -1;
 };
@@ -191,8 +191,7 @@ TEST_F(ReportRun, UnfinishedRunWithTornJournal) {
 
 /// Bad input needs no training run: a missing, an empty and a damaged directory, no argument.
 TEST(Report, BadInputExitsWithStatusTwo) {
-  std::random_device rd;
-  const fs::path d = fs::temp_directory_path() / ("gaitswarm_report_bad_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
+  const gaitswarm::test::TempDir d("report-bad");
   fs::create_directories(d / "empty");
   fs::create_directories(d / "broken");
   const auto report = [&](std::vector<std::string> args, std::string& err) {
@@ -216,7 +215,6 @@ TEST(Report, BadInputExitsWithStatusTwo) {
   EXPECT_EQ(report({}, err), 2);
   EXPECT_NE(err.find("RUN_DIR"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(d / "empty" / "report.html"));
-  fs::remove_all(d);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include "gaitswarm/simspark/perception.hpp"
 #include "sim/sim_process.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gaitswarm::sim {
 namespace {
@@ -256,7 +257,8 @@ TEST(ServerProcess, RealTimePacesCyclesAndAMonitorWatchesAWalk) {
   ASSERT_TRUE(sim.ok());
   FramedClient monitor(sim.monitor_port());
   ASSERT_TRUE(monitor.connected());
-  const auto walk_json = std::filesystem::temp_directory_path() / ("gaitswarm_rt_walk_" + std::to_string(getpid()) + ".json");
+  const gaitswarm::test::TempDir dir("rt-walk");
+  const auto walk_json = dir / "walk.json";
   std::string cmd = std::string(GAITSWARM_BINARY) + " --log-level warn walk --host 127.0.0.1 --port " +
                     std::to_string(sim.agent_port()) + " --monitor-port " + std::to_string(sim.monitor_port()) +
                     " --time 3 --distance 10 --json " + walk_json.string() + " >/dev/null 2>&1";
@@ -290,7 +292,6 @@ TEST(ServerProcess, RealTimePacesCyclesAndAMonitorWatchesAWalk) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ifstream in(walk_json);
   const auto result = nlohmann::json::parse(in, nullptr, false);
-  std::filesystem::remove(walk_json);
   ASSERT_FALSE(result.is_discarded());
   EXPECT_FALSE(result["fell"].get<bool>());
   EXPECT_GT(result["distance_m"].get<double>(), 0.5);  // 3 s of walking at ~0.4 m/s

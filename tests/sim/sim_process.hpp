@@ -6,7 +6,6 @@
 #include <netinet/in.h>
 #include <netinet/tcp.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -23,29 +22,25 @@
 #include <vector>
 
 #include "gaitswarm/simspark/framing.hpp"
-
-extern char** environ;
+#include "support/process.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gaitswarm::sim::test {
 
-/// The `gaitswarm sim` child process; stopped (SIGTERM, then SIGKILL) by the destructor.
+/// The `gaitswarm sim` child process (gaitswarm::test::Child) on free ports; stopped (SIGTERM,
+/// then SIGKILL) by the destructor.
 class SimProcess {
  public:
-  explicit SimProcess(std::vector<std::string> extra) {
-    static int counter = 0;
-    port_file_ = std::filesystem::temp_directory_path() /
-                 ("gaitswarm_sim_ports_" + std::to_string(getpid()) + "_" + std::to_string(counter++) + ".json");
-    std::filesystem::remove(port_file_);
+  explicit SimProcess(std::vector<std::string> extra) : port_file_(dir_ / "ports.json") {
     std::vector<std::string> args = {binary(), "--log-level", "warn", "sim", "--agent-port", "0",
                                      "--server-port", "0", "--port-file", port_file_.string()};
     args.insert(args.end(), extra.begin(), extra.end());
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (posix_spawn(&pid_, args[0].c_str(), nullptr, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    gaitswarm::test::ChildOptions o;
+    o.keep_token = true;  // as the test's own environment
+    child_.emplace(args, o);
     // Wait (with a deadline) until the server has bound its ports and written them.
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (std::chrono::steady_clock::now() < deadline && pid_ > 0) {
+    while (std::chrono::steady_clock::now() < deadline && !exited()) {
       std::ifstream f(port_file_);
       if (f) {
         const auto j = nlohmann::json::parse(f, nullptr, false);
@@ -55,7 +50,6 @@ class SimProcess {
           break;
         }
       }
-      if (exited()) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
   }
@@ -64,51 +58,25 @@ class SimProcess {
     if (const char* env = std::getenv("GAITSWARM_SIM_BINARY")) return env;
     return GAITSWARM_BINARY;
   }
-  ~SimProcess() {
-    stop();
-    std::filesystem::remove(port_file_);
-  }
+  ~SimProcess() { stop(); }
   bool ok() const { return agent_port_ > 0; }
-  int pid() const { return pid_; }
+  int pid() const { return child_->pid(); }
   int agent_port() const { return agent_port_; }
   int monitor_port() const { return monitor_port_; }
-  /// True once the process has exited; stores the status.
-  bool exited() {
-    if (pid_ <= 0) return true;
-    int st = 0;
-    if (waitpid(pid_, &st, WNOHANG) == pid_) {
-      status_ = st;
-      pid_ = -1;
-      return true;
-    }
-    return false;
-  }
+  /// True once the process has exited; its status is then in status().
+  bool exited() { return child_->exited(); }
   /// Waits up to `timeout` for the process to exit by itself.
-  bool wait_exit(std::chrono::milliseconds timeout) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < deadline) {
-      if (exited()) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return exited();
-  }
-  std::optional<int> status() const { return status_; }
+  bool wait_exit(std::chrono::milliseconds timeout) { return child_->wait_exit(timeout); }
+  std::optional<int> status() { return exited() ? std::optional<int>(child_->status()) : std::nullopt; }
   void stop() {
-    if (pid_ <= 0) return;
-    kill(pid_, SIGTERM);
-    if (!wait_exit(std::chrono::seconds(5))) {
-      kill(pid_, SIGKILL);
-      int st = 0;
-      waitpid(pid_, &st, 0);
-      pid_ = -1;
-    }
+    if (!exited()) child_->stop(SIGTERM, std::chrono::seconds(5));
   }
 
  private:
-  pid_t pid_ = -1;
+  gaitswarm::test::TempDir dir_{"sim-process"};
   std::filesystem::path port_file_;
+  std::optional<gaitswarm::test::Child> child_;
   int agent_port_ = 0, monitor_port_ = 0;
-  std::optional<int> status_;
 };
 
 /// Blocking framed client with a receive deadline.

@@ -7,6 +7,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "support/traces.hpp"
+
 namespace gaitswarm::sim::testing {
 namespace {
 
@@ -128,19 +130,14 @@ FrameValues parse_frame(std::string_view frame) {
 }
 
 std::vector<TraceRecord> load_trace(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open trace " + path);
   std::vector<TraceRecord> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    const auto j = nlohmann::json::parse(line);
+  for (const auto& raw : gaitswarm::test::read_trace_file(path)) {
     TraceRecord r;
-    r.cycle = j.at("cycle").get<int>();
-    r.phase = j.at("phase").get<std::string>();
-    if (!j.at("recv").is_null()) r.recv = parse_frame(j.at("recv").get<std::string>());
-    if (!j.at("sent").is_null()) r.sent = j.at("sent").get<std::string>();
-    if (j.contains("trainer") && !j.at("trainer").is_null()) r.trainer = j.at("trainer").get<std::string>();
+    r.cycle = raw.cycle;
+    r.phase = raw.phase;
+    if (raw.recv) r.recv = parse_frame(*raw.recv);
+    r.sent = raw.sent.value_or("");
+    r.trainer = raw.trainer.value_or("");
     out.push_back(std::move(r));
   }
   if (out.empty() || out.front().recv) throw std::runtime_error(path + ": first record must be the connect record");

@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/traces.hpp"
+
 namespace gaitswarm::simspark::testing {
 
 inline std::filesystem::path fixtures_dir() { return GAITSWARM_FIXTURES_DIR; }
@@ -33,32 +35,9 @@ inline std::vector<std::string> messages(const std::string& name) {
   return message_frames(fixtures_dir() / "messages" / name);
 }
 
-struct TraceRecord {
-  int cycle = 0;
-  std::string phase;
-  std::optional<std::string> recv;
-  std::optional<std::string> sent;
-  std::optional<std::string> trainer;
-};
+using test::TraceRecord;
 
-inline std::vector<TraceRecord> trace(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error("cannot open " + file.string());
-  std::vector<TraceRecord> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    const auto j = nlohmann::json::parse(line);
-    TraceRecord r;
-    r.cycle = j.at("cycle").get<int>();
-    r.phase = j.value("phase", "");
-    if (j.contains("recv") && !j["recv"].is_null()) r.recv = j["recv"].get<std::string>();
-    if (j.contains("sent") && !j["sent"].is_null()) r.sent = j["sent"].get<std::string>();
-    if (j.contains("trainer") && !j["trainer"].is_null()) r.trainer = j["trainer"].get<std::string>();
-    out.push_back(std::move(r));
-  }
-  return out;
-}
+inline std::vector<TraceRecord> trace(const std::filesystem::path& file) { return test::read_trace_file(file); }
 
 inline std::vector<TraceRecord> named_trace(const std::string& name) {
   return trace(fixtures_dir() / "traces" / (name + ".jsonl"));

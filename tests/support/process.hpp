@@ -1,9 +1,12 @@
 #pragma once
-// Test support for tests that start child processes and talk to them over 127.0.0.1: running a
-// command with its output in files, free ports, waiting for a port to accept.
+// Test support for tests that start child processes and talk to them over 127.0.0.1: a child
+// process (Child) and running a command to its end with its output in files, free ports,
+// waiting for a port to accept.
 #include <arpa/inet.h>
+#include <fcntl.h>
 #include <netinet/in.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -24,32 +27,114 @@
 
 namespace gaitswarm::test {
 
-/// Runs argv with stdout/stderr to files, in its own process group; returns the exit status,
-/// or -1 after killing the group when `timeout` passes first.
+/// How a Child starts.
+struct ChildOptions {
+  std::filesystem::path log;  ///< stdout (and stderr, unless `err` is given) appended here; empty: inherited
+  std::filesystem::path err;  ///< stderr appended here; empty: as stdout
+  std::filesystem::path cwd;  ///< working directory; empty: this process's
+  bool keep_token = false;    ///< keep $GAITSWARM_TOKEN (by default unset: the child finds its own)
+  bool die_with_parent = false;  ///< the child gets SIGINT when this process dies (PR_SET_PDEATHSIG)
+};
+
+/// A child process from `argv` (argv[0] looked up in PATH unless it is a path), in its own process
+/// group; the whole group is killed (SIGKILL) if it still runs when the Child goes.
+///
+///   test::Child c({GAITSWARM_BINARY, "sim", "--training"}, dir / "sim.log");
+///   ASSERT_TRUE(c.wait_exit(10s));
+///   EXPECT_EQ(c.exit_code(), 0);
+class Child {
+ public:
+  /// stdout and stderr appended to `log` (empty: inherited), in `cwd` (empty: this directory).
+  Child(const std::vector<std::string>& argv, const std::filesystem::path& log, const std::filesystem::path& cwd = {})
+      : Child(argv, options(log, cwd)) {}
+  explicit Child(const std::vector<std::string>& argv, const ChildOptions& o = {}) {
+    const pid_t parent = ::getpid();
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      ::setpgid(0, 0);
+      if (o.die_with_parent && (::prctl(PR_SET_PDEATHSIG, SIGINT) != 0 || ::getppid() != parent)) ::_exit(125);
+      if (!o.keep_token) ::unsetenv("GAITSWARM_TOKEN");
+      if (!o.cwd.empty() && ::chdir(o.cwd.c_str()) != 0) ::_exit(126);
+      if (!o.log.empty() && !redirect(o.log, 1)) ::_exit(126);
+      if (!o.err.empty() ? !redirect(o.err, 2) : !o.log.empty() && ::dup2(1, 2) < 0) ::_exit(126);
+      std::vector<char*> a;
+      for (const auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
+      a.push_back(nullptr);
+      ::execvp(a[0], a.data());
+      ::_exit(127);
+    }
+  }
+  ~Child() {
+    if (pid_ > 0 && !exited()) {
+      ::kill(-pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+
+  pid_t pid() const { return pid_; }
+  /// True once the child has exited (its status is then kept).
+  bool exited() {
+    if (!exited_ && pid_ > 0 && ::waitpid(pid_, &status_, WNOHANG) == pid_) exited_ = true;
+    return exited_ || pid_ <= 0;
+  }
+  /// Waits up to `timeout` for the child to exit by itself.
+  bool wait_exit(std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (!exited() && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));  // no event to wait on for a child's exit
+    return exited();
+  }
+  /// Sends `sig` to the child if it still runs.
+  void signal(int sig) {
+    if (!exited()) ::kill(pid_, sig);
+  }
+  /// Sends `sig`, waits up to `grace`, then kills the whole group; true if it exited in the grace.
+  bool stop(int sig, std::chrono::milliseconds grace) {
+    signal(sig);
+    if (wait_exit(grace)) return true;
+    ::kill(-pid_, SIGKILL);
+    ::waitpid(pid_, &status_, 0);
+    exited_ = true;
+    return false;
+  }
+  int status() const { return status_; }
+  /// The exit code, -1 when it did not exit normally (signal) or has not exited.
+  int exit_code() const { return exited_ && WIFEXITED(status_) ? WEXITSTATUS(status_) : -1; }
+
+ private:
+  static ChildOptions options(const std::filesystem::path& log, const std::filesystem::path& cwd) {
+    ChildOptions o;
+    o.log = log;
+    o.cwd = cwd;
+    return o;
+  }
+  static bool redirect(const std::filesystem::path& file, int fd) {
+    const int f = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    return f >= 0 && ::dup2(f, fd) >= 0 && ::close(f) == 0;
+  }
+
+  pid_t pid_ = -1;
+  bool exited_ = false;
+  int status_ = 0;
+};
+
+/// Runs argv to its end with stdout/stderr in files (truncated first; `err` may be `out`); returns
+/// the exit status, or -1 after stopping it (SIGINT to the group, then SIGKILL) when `timeout`
+/// passes first.
 inline int run(const std::vector<std::string>& argv, const std::filesystem::path& out,
-               const std::filesystem::path& err, std::chrono::seconds timeout) {
-  using Clock = std::chrono::steady_clock;
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    ::unsetenv("GAITSWARM_TOKEN");
-    if (!std::freopen(out.c_str(), "w", stdout) || !std::freopen(err.c_str(), "w", stderr)) ::_exit(126);
-    std::vector<char*> a;
-    for (const auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
-    a.push_back(nullptr);
-    ::execvp(a[0], a.data());
-    ::_exit(127);
-  }
-  const auto deadline = Clock::now() + timeout;
-  int status = 0;
-  while (Clock::now() < deadline) {
-    if (::waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // no event to wait on for a child's exit
-  }
-  ::kill(-pid, SIGINT);
-  std::this_thread::sleep_for(std::chrono::seconds(2));
-  ::kill(-pid, SIGKILL);
-  ::waitpid(pid, &status, 0);
+               const std::filesystem::path& err, std::chrono::milliseconds timeout) {
+  std::ofstream(out, std::ios::trunc).flush();
+  if (err != out) std::ofstream(err, std::ios::trunc).flush();
+  ChildOptions o;
+  o.log = out;
+  if (err != out) o.err = err;
+  Child c(argv, o);
+  if (c.wait_exit(timeout)) return c.exit_code();
+  ::kill(-c.pid(), SIGINT);
+  c.wait_exit(std::chrono::seconds(2));
+  ::kill(-c.pid(), SIGKILL);  // what is left of the group
   return -1;
 }
 

@@ -10,22 +10,22 @@
 //     ASSERT_TRUE(server->ok()) << server->log();
 //     ... server->agent_port(), server->monitor_port() ...
 //   }
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "support/process.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gaitswarm::test {
 
@@ -56,26 +56,15 @@ class RealServer {
     if (ports.size() != 2) return;
     agent_port_ = ports[0];
     monitor_port_ = ports[1];
-    std::vector<std::string> args = {launcher.string(), "--agent-port", std::to_string(agent_port_),
-                                     "--server-port", std::to_string(monitor_port_)};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const pid_t parent = ::getpid();
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      ::setpgid(0, 0);
-      ::prctl(PR_SET_PDEATHSIG, SIGINT);
-      if (::getppid() != parent) ::_exit(125);
-      const int fd = ::open(log_file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (fd >= 0) {
-        ::dup2(fd, STDOUT_FILENO);
-        ::dup2(fd, STDERR_FILENO);
-      }
-      ::execv(argv[0], argv.data());
-      ::_exit(127);
-    }
-    if (pid_ < 0) return;
+    std::ofstream(log_file_, std::ios::trunc).flush();
+    ChildOptions o;
+    o.log = log_file_;
+    o.keep_token = true;
+    o.die_with_parent = true;
+    child_.emplace(std::vector<std::string>{launcher.string(), "--agent-port", std::to_string(agent_port_), "--server-port",
+                                            std::to_string(monitor_port_)},
+                   o);
+    if (child_->pid() < 0) return;
     const auto alive = [this] { return !exited(); };
     const auto t0 = std::chrono::steady_clock::now();
     ready_ = wait_accepting(agent_port_, ready_timeout, alive) &&
@@ -94,43 +83,23 @@ class RealServer {
   std::string log() const { return "launcher log " + log_file_.string() + ":\n" + slurp(log_file_); }
 
   /// True once the launcher has exited (its status is then in status()).
-  bool exited() {
-    if (pid_ <= 0) return true;
-    int st = 0;
-    if (::waitpid(pid_, &st, WNOHANG) == pid_) {
-      status_ = st;
-      pid_ = -1;
-    }
-    return pid_ <= 0;
-  }
-  std::optional<int> status() const { return status_; }
+  bool exited() { return !child_ || child_->exited(); }
+  std::optional<int> status() { return child_ && child_->exited() ? std::optional<int>(child_->status()) : std::nullopt; }
 
   void stop(std::chrono::seconds grace = std::chrono::seconds(10)) {
-    if (pid_ <= 0) return;
-    ::kill(pid_, SIGINT);
-    const auto deadline = std::chrono::steady_clock::now() + grace;
-    while (!exited() && std::chrono::steady_clock::now() < deadline)
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));  // no event for a child's exit
-    if (pid_ > 0) {
-      ::kill(-pid_, SIGKILL);
-      int st = 0;
-      ::waitpid(pid_, &st, 0);
-      status_ = st;
-      pid_ = -1;
-    }
+    if (!exited()) child_->stop(SIGINT, grace);
   }
 
  private:
   std::filesystem::path log_file_;
-  pid_t pid_ = -1;
+  std::optional<Child> child_;
   int agent_port_ = 0, monitor_port_ = 0;
   bool ready_ = false;
   double startup_s_ = 0;
-  std::optional<int> status_;
 };
 
 /// Base fixture of the stage: skips without GAITSWARM_RCSSSERVER3D, fails if it names no
-/// executable; a scratch directory per test (kept when the test fails).
+/// executable; a scratch directory per test (a TempDir, removed after it).
 class RealServerTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -142,13 +111,8 @@ class RealServerTest : public ::testing::Test {
     std::string name = std::string(info->test_suite_name()) + "_" + info->name();
     for (char& c : name)
       if (c == '/') c = '_';
-    dir_ = std::filesystem::temp_directory_path() /
-           ("gaitswarm_rcss_" + std::to_string(::getpid()) + "_" + name);
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!dir_.empty() && !HasFailure()) std::filesystem::remove_all(dir_);
+    temp_.emplace("rcss-" + name);
+    dir_ = temp_->path();
   }
   /// A fresh server; `tag` names its log in the scratch directory.
   std::unique_ptr<RealServer> start_server(const std::string& tag = "server") {
@@ -165,6 +129,7 @@ class RealServerTest : public ::testing::Test {
   std::string err(const std::string& tag) const { return slurp(dir_ / (tag + ".err")); }
 
   std::filesystem::path launcher_;
+  std::optional<TempDir> temp_;  ///< the scratch directory, removed with the fixture
   std::filesystem::path dir_;
 };
 

@@ -8,29 +8,26 @@
 #include <string>
 
 #include "gaitswarm/walk_engine/parameter_files.hpp"
+#include "support/traces.hpp"
+#include "support/temp_dir.hpp"
 
 namespace we = gaitswarm::walk_engine;
 namespace sp = gaitswarm::simspark;
 namespace nao = gaitswarm::nao;
 
 namespace {
-const std::string kFixtures = GAITSWARM_FIXTURES_DIR;
 const std::string kSource = GAITSWARM_SOURCE_DIR;
 }  // namespace
 
 // Recorded rcssserver3d frames of the head sweep (beam heading 0): myorien includes the neck yaw,
 // so the adapter's torso yaw must stay at the beam heading while the head turns.
 TEST(PerceptionAdapter, RecordedHeadSweepGivesTorsoYawAndFeet) {
-  std::ifstream in(kFixtures + "/traces/head_sweep.jsonl");
-  ASSERT_TRUE(in) << "missing fixture";
-  std::string line;
   int checked = 0, turned = 0;
   we::SensorData prev;
   bool have_prev = false;
-  while (std::getline(in, line)) {
-    const auto j = nlohmann::json::parse(line);
-    if (!j.contains("recv") || !j["recv"].is_string() || j["cycle"].get<int>() < 60) continue;
-    const auto p = sp::parse_perception(j["recv"].get<std::string>());
+  for (const auto& r : gaitswarm::test::fixture_trace("head_sweep")) {
+    if (!r.recv || r.cycle < 60) continue;
+    const auto p = sp::parse_perception(*r.recv);
     ASSERT_TRUE(p.has_value());
     const we::SensorData s = we::to_sensor_data(*p, have_prev ? &prev : nullptr);
     EXPECT_DOUBLE_EQ(s.time, *p->time);
@@ -69,8 +66,7 @@ TEST(PerceptionAdapter, AbsentPartsKeepThePreviousValues) {
 TEST(ParameterFiles, AcceptsWalkConfigTrainingResultAndPlainObject) {
   const auto table = we::load_parameter_table(kSource + "/configs/walk/parameters.json");
   const auto base = we::load_walk_parameters(kSource + "/configs/walk/default.json", table);
-  const auto dir = std::filesystem::temp_directory_path() / ("walk_params_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
-  std::filesystem::create_directories(dir);
+  const gaitswarm::test::TempDir dir("walk-params");
   auto write = [&](const std::string& name, const std::string& text) {
     std::ofstream(dir / name) << text;
     return dir / name;
@@ -102,5 +98,4 @@ TEST(ParameterFiles, AcceptsWalkConfigTrainingResultAndPlainObject) {
                gaitswarm::ConfigError);
   EXPECT_THROW(we::load_walk_parameter_file(write("ext_fixed.json", R"({"parameters": {"stop_time": 0.2}})"), base, table),
                gaitswarm::ConfigError);
-  std::filesystem::remove_all(dir);
 }

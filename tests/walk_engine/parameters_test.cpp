@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gaitswarm/common/error.hpp"
+#include "support/temp_dir.hpp"
 
 namespace we = gaitswarm::walk_engine;
 
@@ -43,8 +44,7 @@ TEST(WalkParameters, ExtensionRowsFollowTheThirteen) {
   EXPECT_EQ(we::to_vector(q, table), x);
   EXPECT_THROW(we::from_vector(p, we::to_vector(p), table), std::invalid_argument);  // 13 values for 18 rows
 
-  const auto dir = std::filesystem::temp_directory_path() / ("ext_table_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
-  std::filesystem::create_directories(dir);
+  const gaitswarm::test::TempDir dir("ext-table");
   nlohmann::json base = nlohmann::json::parse(std::ifstream(kDir + "parameters.json"));
   auto with_row = [&](const nlohmann::json& row, bool first) {
     nlohmann::json t = base;
@@ -63,7 +63,6 @@ TEST(WalkParameters, ExtensionRowsFollowTheThirteen) {
   nlohmann::json stop = ok;
   stop["name"] = "stop_time";  // not an extension
   EXPECT_THROW(we::load_parameter_table(with_row(stop, false)), gaitswarm::ConfigError);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(WalkParameters, DefaultFileLoadsAndRoundTripsThroughTheVector) {

@@ -2,7 +2,6 @@
 // without --training, which it must refuse).
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,34 +16,16 @@
 
 #include "sim/sim_process.hpp"
 #include "support/process.hpp"
-
-extern char** environ;
+#include "support/temp_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-pid_t spawn(std::vector<std::string> args) {
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
-  return pid;
-}
-
-/// Waits for `pid` to exit within `timeout`; returns its exit status or -1 (then kills it).
-int wait_exit(pid_t pid, std::chrono::seconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  int status = 0;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (::waitpid(pid, &status, WNOHANG) == pid)
-      return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling a child, deadline above
-  }
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, &status, 0);
-  return -1;
+/// Runs argv (output inherited) to its end, at most `timeout` (then killed); its exit code, or -1.
+int run_to_end(const std::vector<std::string>& argv, std::chrono::seconds timeout) {
+  gaitswarm::test::Child c(argv);
+  return c.wait_exit(timeout) ? c.exit_code() : -1;
 }
 
 /// A NAO that only runs cycles: scene, then (syn) in reply to `cycles` frames, then it leaves.
@@ -60,17 +41,15 @@ bool run_cycles_without_init(int port, int cycles) {
 }  // namespace
 
 TEST(WalkCommand, WalksForwardAgainstGaitswarmSimWithoutFalling) {
-  const fs::path dir = fs::temp_directory_path() / ("walk_cmd_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const gaitswarm::test::TempDir dir("walk-cmd");
   const fs::path out = dir / "walk.json";
   gaitswarm::sim::test::SimProcess sim({"--training"});
   ASSERT_TRUE(sim.ok()) << "sim did not write its ports";
-  const pid_t walk =
-      spawn({GAITSWARM_BINARY, "walk", "--host", "127.0.0.1", "--port",
-             std::to_string(sim.agent_port()), "--monitor-port", std::to_string(sim.monitor_port()),
-             "--distance", "1.0", "--time", "8", "--json", out.string()});
-  ASSERT_GT(walk, 0);
-  EXPECT_EQ(wait_exit(walk, std::chrono::seconds(90)), 0);
+  EXPECT_EQ(run_to_end({GAITSWARM_BINARY, "walk", "--host", "127.0.0.1", "--port", std::to_string(sim.agent_port()),
+                        "--monitor-port", std::to_string(sim.monitor_port()), "--distance", "1.0", "--time", "8",
+                        "--json", out.string()},
+                       std::chrono::seconds(90)),
+            0);
   ASSERT_TRUE(fs::exists(out));
   const auto r = nlohmann::json::parse(std::ifstream(out));
   EXPECT_FALSE(r.at("fell").get<bool>());
@@ -81,15 +60,13 @@ TEST(WalkCommand, WalksForwardAgainstGaitswarmSimWithoutFalling) {
   // well before the 3 s cap.
   EXPECT_GT(r.at("settle_s").get<double>(), 0.6);
   EXPECT_LT(r.at("settle_s").get<double>(), 2.5);
-  fs::remove_all(dir);
 }
 
 // When the robot joins a sync-mode server depends on wall-clock timing (how many cycles the server
 // has run before, how fast the client answers during the connect). The walk must not: a robot
 // that runs a few cycles first shifts the start, and the telemetry stays the same to the byte.
 TEST(WalkCommand, SameWalkWhateverCycleTheRobotJoinsAt) {
-  const fs::path dir = fs::temp_directory_path() / ("walk_cmd_shift_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const gaitswarm::test::TempDir dir("walk-cmd-shift");
   std::vector<std::string> telemetry;
   for (const int shift : {0, 2, 7}) {
     const fs::path tel = dir / ("tel_" + std::to_string(shift) + ".csv");
@@ -98,27 +75,25 @@ TEST(WalkCommand, SameWalkWhateverCycleTheRobotJoinsAt) {
     if (shift > 0) {
       ASSERT_TRUE(run_cycles_without_init(sim.agent_port(), shift));
     }
-    const pid_t walk = spawn({GAITSWARM_BINARY, "walk", "--host", "127.0.0.1", "--port",
-                              std::to_string(sim.agent_port()), "--monitor-port",
-                              std::to_string(sim.monitor_port()), "--distance", "2.0", "--time",
-                              "8", "--telemetry", tel.string()});
-    ASSERT_GT(walk, 0);
-    EXPECT_EQ(wait_exit(walk, std::chrono::seconds(90)), 0) << "shift " << shift;
+    EXPECT_EQ(run_to_end({GAITSWARM_BINARY, "walk", "--host", "127.0.0.1", "--port", std::to_string(sim.agent_port()),
+                          "--monitor-port", std::to_string(sim.monitor_port()), "--distance", "2.0", "--time", "8",
+                          "--telemetry", tel.string()},
+                         std::chrono::seconds(90)),
+              0)
+        << "shift " << shift;
     std::ifstream in(tel);
     telemetry.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     EXPECT_GT(telemetry.back().size(), 10000u) << "shift " << shift;
   }
   EXPECT_TRUE(telemetry[1] == telemetry[0]) << "a start 2 cycles later changed the walk";
   EXPECT_TRUE(telemetry[2] == telemetry[0]) << "a start 7 cycles later changed the walk";
-  fs::remove_all(dir);
 }
 
 // A server without ground truth in See (a stock rcssserver3d; here `gaitswarm sim` without
 // --training) would let the robot walk its whole time limit and report 0 m: walk stops at once
 // with an error that names the problem and the fix (simspark/server_check.hpp).
 TEST(WalkCommand, RefusesAServerWithoutGroundTruthAndNamesTheFix) {
-  const fs::path dir = fs::temp_directory_path() / ("walk_cmd_truth_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const gaitswarm::test::TempDir dir("walk-cmd-truth");
   gaitswarm::sim::test::SimProcess sim({});
   ASSERT_TRUE(sim.ok()) << "sim did not write its ports";
   const auto t0 = std::chrono::steady_clock::now();
@@ -135,5 +110,4 @@ TEST(WalkCommand, RefusesAServerWithoutGroundTruthAndNamesTheFix) {
   EXPECT_NE(err.find("127.0.0.1:" + std::to_string(sim.agent_port())), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir / "walk.json")) << "no result for a walk that never started";
   EXPECT_LT(wall, 10.0) << "refused on the first frames, not after the time limit";
-  fs::remove_all(dir);
 }
