@@ -13,6 +13,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -49,16 +50,19 @@ std::error_code send_velocities(simspark::Connection& c, const we::JointArray& v
   return c.send(cmds);
 }
 
-}  // namespace
-
-int run_walk(const WalkOptions& o) {
+/// The walk of --params over its base (--table's rows), the robot type of --type if given.
+we::WalkParameters walk_parameters(const WalkOptions& o) {
   const auto dir = we::find_config_dir();
   const auto table = we::load_parameter_table(o.table.empty() ? dir / "walk/parameters.json" : std::filesystem::path(o.table));
   const auto defaults = we::load_walk_parameters(dir / "walk/default.json", table);
   we::WalkParameters params = o.params.empty() ? defaults : fitness::load_gait_file(o.params, table);
   if (o.type >= 0) params.robot_type = o.type;
+  return params;
+}
 
-  std::unique_ptr<OwnSimulator> own;
+/// Where the walk goes: the host's ports, or those of `own` (started here without a host).
+std::pair<simspark::ConnectionOptions, simspark::TrainerOptions> endpoints(const WalkOptions& o, const we::WalkParameters& params,
+                                                                         std::unique_ptr<OwnSimulator>& own) {
   simspark::ConnectionOptions co;
   simspark::TrainerOptions to;
   co.port = static_cast<std::uint16_t>(o.port);
@@ -72,19 +76,47 @@ int run_walk(const WalkOptions& o) {
   }
   co.robot_type = params.robot_type;
   co.beam = simspark::BeamCommand{o.start_x, o.start_y, o.start_yaw_deg * std::numbers::pi / 180};
-  simspark::Connection conn(co);
+  return {co, to};
+}
+
+/// Connects and checks the server. A server without ground truth would let the robot walk for
+/// the whole time limit and report 0 m; one without sync mode drops cycles under load. Both stop
+/// here with the fix. False (the reason on stderr) if the walk cannot start.
+bool open_walk(simspark::Connection& conn) {
   if (auto ec = conn.connect()) {
     std::cerr << "gaitswarm walk: connect: " << conn.last_error() << " (" << ec.message() << ")\n";
-    return 1;
+    return false;
   }
-  // A server without ground truth would let the robot walk for the whole time limit and report
-  // 0 m; one without sync mode drops cycles under load. Both stop here with the fix.
   simspark::ServerCheckResult check;
   if (auto ec = simspark::check_training_server(conn, check)) {
     std::cerr << "gaitswarm walk: " << (check.problem.empty() ? conn.last_error() + " (" + ec.message() + ")" : check.problem)
               << "\n";
-    return 1;
+    return false;
   }
+  return true;
+}
+
+/// The result line on stdout and, with --json, the result file.
+void report_walk(const WalkOptions& o, const WalkResult& res, double settle) {
+  const double speed = res.time > 0 ? res.distance / res.time : 0;
+  std::cout << "distance_m " << res.distance << " time_s " << res.time << " speed_mps " << speed << " fell "
+            << (res.fell ? "yes" : "no") << (res.absolute ? "" : " (no mypos from the server: distance unknown)") << "\n";
+  if (!o.json.empty()) {
+    const nlohmann::json j = {{"distance_m", res.distance}, {"time_s", res.time}, {"speed_mps", speed}, {"fell", res.fell},
+                              {"settle_s", settle},
+                              {"physics", o.host.empty() ? o.physics : "external " + o.host + ":" + std::to_string(o.port)}};
+    std::ofstream(o.json) << j.dump(2) << "\n";
+  }
+}
+
+}  // namespace
+
+int run_walk(const WalkOptions& o) {
+  const we::WalkParameters params = walk_parameters(o);
+  std::unique_ptr<OwnSimulator> own;
+  const auto [co, to] = endpoints(o, params, own);
+  simspark::Connection conn(co);
+  if (!open_walk(conn)) return 1;
   // PlayOn so the robot may cross the halfway line (BeforeKickOff sends it back). Sent when the
   // walk starts, not now: the beam just sent is realised after the next frame, and a PlayOn that
   // the server realises first voids it (no beams in PlayOn), so the robot would start wherever
@@ -175,15 +207,7 @@ int run_walk(const WalkOptions& o) {
     }
   }
   conn.disconnect();
-  const double speed = res.time > 0 ? res.distance / res.time : 0;
-  std::cout << "distance_m " << res.distance << " time_s " << res.time << " speed_mps " << speed << " fell "
-            << (res.fell ? "yes" : "no") << (res.absolute ? "" : " (no mypos from the server: distance unknown)") << "\n";
-  if (!o.json.empty()) {
-    const nlohmann::json j = {{"distance_m", res.distance}, {"time_s", res.time}, {"speed_mps", speed}, {"fell", res.fell},
-                              {"settle_s", settle},
-                              {"physics", o.host.empty() ? o.physics : "external " + o.host + ":" + std::to_string(o.port)}};
-    std::ofstream(o.json) << j.dump(2) << "\n";
-  }
+  report_walk(o, res, settle);
   return res.fell ? 4 : 0;
 }
 
