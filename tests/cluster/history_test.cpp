@@ -13,6 +13,7 @@
 #include <string>
 #include "support/files.hpp"
 #include "support/temp_dir.hpp"
+#include "support/process.hpp"
 
 namespace {
 
@@ -32,15 +33,13 @@ class HistoryCommand : public ::testing::Test {
                       {"distributed", {{"retry_s", 20}}}};
     std::ofstream(dir_ / "config.json") << cfg.dump(2);
     run_ = dir_ / "run";
-    ASSERT_EQ(gaitswarm("train '" + (dir_ / "config.json").string() + "' --out '" + run_.string() + "'", "train.log"), 0)
+    ASSERT_EQ(gaitswarm({"train", (dir_ / "config.json").string(), "--out", run_.string()}, "train.log"), 0)
         << slurp(dir_ / "train.log");
     ASSERT_TRUE(fs::exists(run_ / "history.csv"));
   }
   /// Runs `gaitswarm ARGS` with output to dir_/LOG; returns the exit code.
-  int gaitswarm(const std::string& args, const std::string& log) {
-    const std::string cmd = "env -u GAITSWARM_TOKEN '" GAITSWARM_BINARY "' " + args + " > '" + (dir_ / log).string() + "' 2>&1";
-    const int rc = std::system(cmd.c_str());
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  int gaitswarm(const std::vector<std::string>& args, const std::string& log) {
+    return gaitswarm::test::run_gaitswarm(args, dir_ / log);
   }
   gaitswarm::test::TempDir dir_{"history-it"};
   fs::path run_;
@@ -50,7 +49,7 @@ TEST_F(HistoryCommand, WritesWhatTrainWroteFromTheJournals) {
   const std::string by_train = slurp(run_ / "history.csv");
   fs::remove(run_ / "history.csv");
   fs::remove(run_ / "config.json");  // the config then comes from best.json, as in a master's --out
-  ASSERT_EQ(gaitswarm("history '" + run_.string() + "'", "history.log"), 0) << slurp(dir_ / "history.log");
+  ASSERT_EQ(gaitswarm({"history", run_.string()}, "history.log"), 0) << slurp(dir_ / "history.log");
   const std::string merged = slurp(run_ / "history.csv");
   EXPECT_EQ(merged, by_train);
   // header + at least the budget's rows, from both groups
@@ -73,7 +72,7 @@ TEST_F(HistoryCommand, WritesWhatTrainWroteFromTheJournals) {
 TEST_F(HistoryCommand, RefusesARunWithoutEveryGroupsJournal) {
   fs::remove(run_ / "history.csv");
   fs::remove(run_ / "evaluations_g1.jsonl");
-  EXPECT_EQ(gaitswarm("history '" + run_.string() + "'", "history.log"), 2);
+  EXPECT_EQ(gaitswarm({"history", run_.string()}, "history.log"), 2);
   EXPECT_NE(slurp(dir_ / "history.log").find("evaluations_g1.jsonl: missing"), std::string::npos) << slurp(dir_ / "history.log");
   EXPECT_FALSE(fs::exists(run_ / "history.csv"));
 }
@@ -81,7 +80,7 @@ TEST_F(HistoryCommand, RefusesARunWithoutEveryGroupsJournal) {
 TEST_F(HistoryCommand, RefusesADirectoryWithoutAConfig) {
   const fs::path empty = dir_ / "empty";
   fs::create_directories(empty);
-  EXPECT_EQ(gaitswarm("history '" + empty.string() + "'", "history.log"), 2);
+  EXPECT_EQ(gaitswarm({"history", empty.string()}, "history.log"), 2);
   EXPECT_NE(slurp(dir_ / "history.log").find("give --config"), std::string::npos) << slurp(dir_ / "history.log");
 }
 

@@ -34,11 +34,9 @@ struct CurvePoint {
 
 class CompareRun : public ::testing::Test {
  protected:
-  int run(const std::string& args, const std::string& log_name) {
-    const std::string cmd = "cd '" GAITSWARM_SOURCE_DIR "' && '" GAITSWARM_BINARY "' " + args + " > '" +
-                            (dir_ / log_name).string() + "' 2>&1";
-    const int rc = std::system(cmd.c_str());
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  /// Runs `gaitswarm ARGS...` from the source tree (configs/ found there); its exit code.
+  int run(const std::vector<std::string>& args, const std::string& log_name) {
+    return gaitswarm::test::run_gaitswarm(args, dir_ / log_name, std::chrono::minutes(5), GAITSWARM_SOURCE_DIR);
   }
   fs::path write_config(const json& cfg, const std::string& name = "compare.json") {
     std::ofstream(dir_ / name) << cfg.dump(2);
@@ -92,7 +90,7 @@ TEST_F(CompareRun, TinyGaitComparisonWritesCurvesBestWalksAndTables) {
                     {"workers", 2},
                     {"protocol", {{"trials", 2}, {"distance", 3.0}, {"angles_deg", {30, 90}}, {"include_default", false}}}};
   const fs::path out = dir_ / "out";
-  ASSERT_EQ(run("compare '" + write_config(cfg).string() + "' --out '" + out.string() + "'", "compare.log"), 0)
+  ASSERT_EQ(run({"compare", write_config(cfg).string(), "--out", out.string()}, "compare.log"), 0)
       << text(dir_ / "compare.log");
 
   // curves: per algorithm the best-so-far fitness never decreases and the last point is the budget
@@ -158,7 +156,7 @@ TEST_F(CompareRun, TinyGaitComparisonWritesCurvesBestWalksAndTables) {
 
   // the best walk is what `gaitswarm walk --params` reads
   const fs::path walked = dir_ / "walk.json";
-  EXPECT_EQ(run("walk --params '" + (out / "best_pclpso.json").string() + "' --distance 1 --json '" + walked.string() + "'",
+  EXPECT_EQ(run({"walk", "--params", (out / "best_pclpso.json").string(), "--distance", "1", "--json", walked.string()},
                 "walk.log"),
             0)
       << text(dir_ / "walk.log");
@@ -173,7 +171,7 @@ TEST_F(CompareRun, SphereBestIsNearZero) {
                     {"max_evaluations", 6000},
                     {"objective", {{"function", "sphere"}, {"dimension", 5}}}};
   const fs::path out = dir_ / "out";
-  ASSERT_EQ(run("compare '" + write_config(cfg).string() + "' --out '" + out.string() + "'", "compare.log"), 0)
+  ASSERT_EQ(run({"compare", write_config(cfg).string(), "--out", out.string()}, "compare.log"), 0)
       << text(dir_ / "compare.log");
   std::map<std::string, std::vector<CurvePoint>> by_run;
   for (const auto& p : curves(out / "curves.csv")) by_run[p.algorithm + std::to_string(p.seed)].push_back(p);
@@ -198,22 +196,22 @@ TEST_F(CompareRun, SphereBestIsNearZero) {
 
 TEST_F(CompareRun, ConfigErrorsNameTheKeyAndExitWith2) {
   json cfg = {{"algorithms", {"cmaes"}}, {"objective", {{"function", "sphere"}}}, {"workerz", 2}};
-  EXPECT_EQ(run("compare '" + write_config(cfg).string() + "' --out '" + (dir_ / "o1").string() + "'", "e1.log"), 2);
+  EXPECT_EQ(run({"compare", write_config(cfg).string(), "--out", (dir_ / "o1").string()}, "e1.log"), 2);
   EXPECT_NE(text(dir_ / "e1.log").find("workerz"), std::string::npos) << text(dir_ / "e1.log");
 
   cfg = {{"algorithms", {"cmaes", "simplex"}}, {"objective", {{"function", "sphere"}}}};
-  EXPECT_EQ(run("compare '" + write_config(cfg).string() + "'", "e2.log"), 2);
+  EXPECT_EQ(run({"compare", write_config(cfg).string()}, "e2.log"), 2);
   EXPECT_NE(text(dir_ / "e2.log").find("algorithms"), std::string::npos) << text(dir_ / "e2.log");
   EXPECT_NE(text(dir_ / "e2.log").find("simplex"), std::string::npos) << text(dir_ / "e2.log");
 
   json obj = gait_objective();
   obj["fitnes"] = "configs/fitness/f1.json";
   cfg = {{"objective", obj}};
-  EXPECT_EQ(run("compare '" + write_config(cfg).string() + "'", "e3.log"), 2);
+  EXPECT_EQ(run({"compare", write_config(cfg).string()}, "e3.log"), 2);
   EXPECT_NE(text(dir_ / "e3.log").find("objective.fitnes"), std::string::npos) << text(dir_ / "e3.log");
 
   cfg = {{"objective", {{"function", "sphere"}}}, {"protocol", {{"trials", -1}}}};
-  EXPECT_EQ(run("compare '" + write_config(cfg).string() + "'", "e4.log"), 2);
+  EXPECT_EQ(run({"compare", write_config(cfg).string()}, "e4.log"), 2);
   EXPECT_NE(text(dir_ / "e4.log").find("protocol.trials"), std::string::npos) << text(dir_ / "e4.log");
   EXPECT_FALSE(fs::exists(dir_ / "o1"));
 }

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "support/temp_dir.hpp"
+#include "support/process.hpp"
 
 namespace {
 
@@ -25,11 +26,8 @@ using nlohmann::json;
 class GaitRun : public ::testing::Test {
  protected:
   /// Runs `gaitswarm <args>` from the source tree (configs/ found there); returns the exit code.
-  int run(const std::string& args, const std::string& log_name) {
-    const std::string cmd = "cd '" GAITSWARM_SOURCE_DIR "' && env -u GAITSWARM_TOKEN '" GAITSWARM_BINARY "' " + args +
-                            " > '" + (dir_ / log_name).string() + "' 2>&1";
-    const int rc = std::system(cmd.c_str());
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  int run(const std::vector<std::string>& args, const std::string& log_name) {
+    return gaitswarm::test::run_gaitswarm(args, dir_ / log_name, std::chrono::minutes(5), GAITSWARM_SOURCE_DIR);
   }
   json read(const fs::path& p) {
     std::ifstream in(p);
@@ -47,8 +45,8 @@ class GaitRun : public ::testing::Test {
 
 TEST_F(GaitRun, EvalStraightProtocolOfTheDefaultWalk) {
   const fs::path out = dir_ / "straight.json";
-  ASSERT_EQ(run("eval --protocol straight --trials 3 --distance 5 --json '" + out.string() + "' --csv '" +
-                    (dir_ / "trials.csv").string() + "'",
+  ASSERT_EQ(run({"eval", "--protocol", "straight", "--trials", "3", "--distance", "5", "--json", out.string(), "--csv",
+                 (dir_ / "trials.csv").string()},
                 "eval.log"),
             0)
       << log("eval.log");
@@ -88,7 +86,7 @@ TEST_F(GaitRun, TrainsAGaitAndTheResultWalks) {
   cfg["max_evaluations"] = 8;
   std::ofstream(dir_ / "gait.json") << cfg.dump(2);
   const fs::path runp = dir_ / "run";
-  ASSERT_EQ(run("train '" + (dir_ / "gait.json").string() + "' --out '" + runp.string() + "'", "train.log"), 0)
+  ASSERT_EQ(run({"train", (dir_ / "gait.json").string(), "--out", runp.string()}, "train.log"), 0)
       << log("train.log");
   const json best = read(runp / "best.json");
   ASSERT_FALSE(best.is_discarded());
@@ -112,7 +110,7 @@ TEST_F(GaitRun, TrainsAGaitAndTheResultWalks) {
 
   // The parameter file is what walk and eval read.
   const fs::path walked = dir_ / "walk.json";
-  EXPECT_EQ(run("walk --params '" + (runp / "best.json").string() + "' --distance 2 --json '" + walked.string() + "'",
+  EXPECT_EQ(run({"walk", "--params", (runp / "best.json").string(), "--distance", "2", "--json", walked.string()},
                 "walk.log"),
             0)
       << log("walk.log");
@@ -133,7 +131,7 @@ TEST_F(GaitRun, TheSameSeedTrainsTheSameGait) {
   std::vector<json> bests;
   for (const char* name : {"a", "b"}) {
     const fs::path runp = dir_ / name;
-    ASSERT_EQ(run("train '" + (dir_ / "gait.json").string() + "' --out '" + runp.string() + "'",
+    ASSERT_EQ(run({"train", (dir_ / "gait.json").string(), "--out", runp.string()},
                   std::string("train_") + name + ".log"),
               0)
         << log(std::string("train_") + name + ".log");
@@ -164,20 +162,25 @@ TEST_F(GaitRun, EvalOfALayeredPairUsesTheSwitchItWasTrainedWith) {
   ASSERT_FALSE(turn.is_discarded());
   turn["describe"]["switch"] = {{"turn_rate", 0.45}, {"blend_s", 0.25}};
   std::ofstream(dir_ / "turn.json") << turn.dump(2);
-  const std::string pair = "eval --protocol turn --angles 45 --trials 1 --distance 2 --params '" +
-                           (dir_ / "turn.json").string() + "' --straight-params configs/walk/layered_straight.json";
-  ASSERT_EQ(run(pair + " --json '" + (dir_ / "pair.json").string() + "'", "pair.log"), 0) << log("pair.log");
+  const auto pair = [&](std::vector<std::string> more) {
+    std::vector<std::string> args = {"eval", "--protocol", "turn", "--angles", "45", "--trials", "1", "--distance", "2",
+                                     "--params", (dir_ / "turn.json").string(), "--straight-params",
+                                     "configs/walk/layered_straight.json"};
+    args.insert(args.end(), more.begin(), more.end());
+    return args;
+  };
+  ASSERT_EQ(run(pair({"--json", (dir_ / "pair.json").string()}), "pair.log"), 0) << log("pair.log");
   EXPECT_NE(log("pair.log").find("above 0.450 rad/s, 0.25 s blend"), std::string::npos) << log("pair.log");
   const json j = read(dir_ / "pair.json");
   ASSERT_FALSE(j.is_discarded()) << log("pair.log");
   EXPECT_EQ(j.at("trials").get<int>(), 1);
   // the command line overrides what the file says, each option on its own
-  ASSERT_EQ(run(pair + " --switch-turn-rate 0.2", "override.log"), 0) << log("override.log");
+  ASSERT_EQ(run(pair({"--switch-turn-rate", "0.2"}), "override.log"), 0) << log("override.log");
   EXPECT_NE(log("override.log").find("above 0.200 rad/s, 0.25 s blend"), std::string::npos) << log("override.log");
   // a switch outside its range is a config error (exit 2) naming it
   turn["describe"]["switch"]["turn_rate"] = -1.0;
   std::ofstream(dir_ / "turn.json") << turn.dump(2);
-  EXPECT_EQ(run(pair, "bad.log"), 2) << log("bad.log");
+  EXPECT_EQ(run(pair({}), "bad.log"), 2) << log("bad.log");
   EXPECT_NE(log("bad.log").find("describe.switch"), std::string::npos) << log("bad.log");
 }
 
@@ -189,7 +192,7 @@ TEST_F(GaitRun, LayeredStagesStartFromThePreviousOptimum) {
                           {{"name", "turn"}, {"config", (dir_ / "s2.json").string()}, {"base", "previous"}}}}};
   std::ofstream(dir_ / "layered.json") << layered.dump(2);
   const fs::path runp = dir_ / "run";
-  ASSERT_EQ(run("train '" + (dir_ / "layered.json").string() + "' --out '" + runp.string() + "'", "train.log"), 0)
+  ASSERT_EQ(run({"train", (dir_ / "layered.json").string(), "--out", runp.string()}, "train.log"), 0)
       << log("train.log");
   const json summary = read(runp / "layered.json");
   ASSERT_EQ(summary.at("stages").size(), 2u) << summary.dump(2);
@@ -212,7 +215,7 @@ TEST_F(GaitRun, LayeredStagesStartFromThePreviousOptimum) {
   }
   EXPECT_TRUE(found) << "no first evaluation of particle 0 in stage 2";
   // a finished layered run resumes without training again
-  ASSERT_EQ(run("train --resume '" + runp.string() + "'", "resume.log"), 0) << log("resume.log");
+  ASSERT_EQ(run({"train", "--resume", runp.string()}, "resume.log"), 0) << log("resume.log");
   EXPECT_NE(log("resume.log").find("finished already"), std::string::npos) << log("resume.log");
 }
 
@@ -227,13 +230,13 @@ TEST_F(GaitRun, LayeredValidationPicksTheCandidateWithFewestFalls) {
   json bad = layered;
   bad["layered"][0]["validate"]["trials"] = 0;
   std::ofstream(dir_ / "bad.json") << bad.dump(2);
-  EXPECT_EQ(run("train '" + (dir_ / "bad.json").string() + "' --out '" + (dir_ / "badrun").string() + "'", "bad.log"), 2);
+  EXPECT_EQ(run({"train", (dir_ / "bad.json").string(), "--out", (dir_ / "badrun").string()}, "bad.log"), 2);
   EXPECT_NE(log("bad.log").find("validate.trials"), std::string::npos) << log("bad.log");
   EXPECT_FALSE(fs::exists(dir_ / "badrun" / "straight"));
 
   std::ofstream(dir_ / "layered.json") << layered.dump(2);
   const fs::path runp = dir_ / "run";
-  ASSERT_EQ(run("train '" + (dir_ / "layered.json").string() + "' --out '" + runp.string() + "'", "train.log"), 0)
+  ASSERT_EQ(run({"train", (dir_ / "layered.json").string(), "--out", runp.string()}, "train.log"), 0)
       << log("train.log");
   const json v = read(runp / "straight" / "validated.json");
   const auto& cands = v.at("validation").at("candidates");
@@ -260,7 +263,7 @@ TEST_F(GaitRun, LayeredValidationPicksTheCandidateWithFewestFalls) {
   EXPECT_EQ(summary.at("stages")[0].at("validation").at("falls").get<int>(), min_falls);
   // a resumed finished run keeps the validation
   const auto before = read(runp / "straight" / "validated.json");
-  ASSERT_EQ(run("train --resume '" + runp.string() + "'", "resume.log"), 0) << log("resume.log");
+  ASSERT_EQ(run({"train", "--resume", runp.string()}, "resume.log"), 0) << log("resume.log");
   EXPECT_NE(log("resume.log").find("validated already"), std::string::npos) << log("resume.log");
   EXPECT_EQ(read(runp / "straight" / "validated.json"), before);
 }
@@ -279,12 +282,12 @@ TEST_F(GaitRun, LayeredTurnValidationKeepsTheStraightSetUnlessATurningSetBeatsIt
   json bad = layered;
   bad["layered"][1]["config"] = (dir_ / "s1.json").string();
   std::ofstream(dir_ / "bad.json") << bad.dump(2);
-  EXPECT_EQ(run("train '" + (dir_ / "bad.json").string() + "' --out '" + (dir_ / "badrun").string() + "'", "bad.log"), 2);
+  EXPECT_EQ(run({"train", (dir_ / "bad.json").string(), "--out", (dir_ / "badrun").string()}, "bad.log"), 2);
   EXPECT_NE(log("bad.log").find("include_base"), std::string::npos) << log("bad.log");
 
   std::ofstream(dir_ / "layered.json") << layered.dump(2);
   const fs::path runp = dir_ / "run";
-  ASSERT_EQ(run("train '" + (dir_ / "layered.json").string() + "' --out '" + runp.string() + "'", "train.log"), 0)
+  ASSERT_EQ(run({"train", (dir_ / "layered.json").string(), "--out", runp.string()}, "train.log"), 0)
       << log("train.log");
   const json straight = read(runp / "straight" / "best.json");
   const json v = read(runp / "turn" / "validated.json");

@@ -26,6 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 using gaitswarm::test::slurp;
 using gaitswarm::test::read_json;
+using gaitswarm::test::run_gaitswarm;
 using gaitswarm::test::wait_for;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
@@ -164,13 +165,6 @@ TEST(Train, SurvivesKillNineOfSwapAgentAndMaster) {
   ASSERT_TRUE(r.wait_exit(180s)) << r.log();
   ASSERT_EQ(r.exit_code(), 0) << r.log();
   expect_results(r, kGroups, kAgents, kBudget);
-}
-
-/// Runs `gaitswarm ARGS...` to its end (at most `timeout`, then stopped); its exit code, or -1
-/// if it had to be stopped. stdout and stderr go to `log`.
-int run_gaitswarm(std::vector<std::string> args, const fs::path& log, std::chrono::milliseconds timeout) {
-  args.insert(args.begin(), GAITSWARM_BINARY);
-  return gaitswarm::test::run(args, log, log, timeout);
 }
 
 /// The files a resume of a finished run must leave as they are.

@@ -138,6 +138,19 @@ inline int run(const std::vector<std::string>& argv, const std::filesystem::path
   return -1;
 }
 
+/// Runs this build's `gaitswarm ARGS...` (GAITSWARM_BINARY) to its end with stdout and stderr in
+/// `log` (truncated first), in `cwd` (empty: this directory); its exit code, or -1 after stopping
+/// it when `timeout` passes first.
+inline int run_gaitswarm(std::vector<std::string> args, const std::filesystem::path& log,
+                         std::chrono::milliseconds timeout = std::chrono::minutes(5), const std::filesystem::path& cwd = {}) {
+  args.insert(args.begin(), GAITSWARM_BINARY);
+  std::ofstream(log, std::ios::trunc).flush();
+  Child c(args, log, cwd);
+  if (c.wait_exit(timeout)) return c.exit_code();
+  c.stop(SIGINT, std::chrono::seconds(2));
+  return -1;
+}
+
 /// `n` distinct TCP ports of 127.0.0.1 that were free just now (each bound to port 0, all held
 /// until the last is taken, then closed), as `gaitswarm train` picks them for its servers.
 inline std::vector<int> free_tcp_ports(int n) {
