@@ -95,7 +95,7 @@ std::vector<std::string> write_compare_plot(const fs::path& dir, const CompareSe
   std::string names;
   for (const auto& n : plotted) names += (names.empty() ? "" : " ") + n;
   std::ostringstream gp;
-  gp << "set terminal pngcairo size 1000,620 font 'Sans,11'\n"
+  gp << "set terminal pngcairo size 1000,620 noenhanced font 'Sans,11'\n"
      << "set linetype 1 lc rgb '#7b1fa2'\nset linetype 2 lc rgb '#009e73'\nset linetype 3 lc rgb '#56b4e9'\n"
      << "set linetype 4 lc rgb '#e69f00'\nset linetype 5 lc rgb '#d55e00'\nset linetype 6 lc rgb '#0072b2'\n"
      << "set linetype 7 lc rgb '#000000'\nset linetype 8 lc rgb '#cc79a7'\n"
