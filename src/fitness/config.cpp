@@ -85,6 +85,8 @@ void read_episode(ConfigReader r, EpisodeParams& e) {
   r.read("jitter_xy", e.jitter_xy, 0.0, 1.0);
   read_deg(r, "jitter_yaw_deg", e.jitter_yaw, 0.0, 45.0);
   r.read("duration", e.duration, 0.5, 600.0);
+  r.read("stop_hold", e.stop_hold, 0.0, 60.0);
+  if (e.stop_hold >= e.duration) r.fail("stop_hold", "must be shorter than duration (the walk before the stop)");
   r.read("settle_time", e.settle_time, 0.0, 10.0);
   r.read("prepose_time", e.prepose_time, 0.0, 5.0);
   r.read("trials", e.trials, 1, 100);
@@ -144,7 +146,7 @@ nlohmann::json to_json(const FitnessConfig& c) {
   json targets = json::array();
   for (const auto& t : c.targets) targets.push_back({{"x", t.x()}, {"y", t.y()}});
   const auto& e = c.episode;
-  return json{
+  json j{
       {"function", c.function == FitnessFunction::F2 ? "F2" : "F1"},
       {"f1",
        {{"distance_weight", c.distance_weight},
@@ -186,6 +188,8 @@ nlohmann::json to_json(const FitnessConfig& c) {
         {"tilt_gain", e.tilt_gain},
         {"tilt_acc_tolerance", e.tilt_acc_tolerance}}},
   };
+  if (e.stop_hold > 0) j["episode"]["stop_hold"] = e.stop_hold;
+  return j;
 }
 
 }  // namespace gaitswarm::fitness

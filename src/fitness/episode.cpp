@@ -300,7 +300,12 @@ bool EpisodeRunner::State::walk(const EpisodeGoal& goal, std::optional<TargetTas
       if (!act(stand)) return false;
       break;
     }
-    const auto request = task ? steer(cfg.steering, *pose, task->current_target()) : steer_line(cfg.steering, *pose, r.start);
+    // The last stop_hold seconds of an F1 episode ask for a stop: a gait must also come to rest.
+    const bool stopping = goal.kind == EpisodeGoal::Kind::Duration && cfg.episode.stop_hold > 0 &&
+                          t > goal.time_limit - cfg.episode.stop_hold;
+    const auto request = stopping ? stand
+                         : task   ? steer(cfg.steering, *pose, task->current_target())
+                                  : steer_line(cfg.steering, *pose, r.start);
     const auto out = act(request);
     if (!out) return false;
     if (out->event) {

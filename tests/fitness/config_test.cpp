@@ -37,6 +37,10 @@ TEST(FitnessConfig, UnknownKeysAndBoundsAreErrors) {
   EXPECT_THROW(parse(R"({"episode": {"trials": 0}})"), ConfigError);
   EXPECT_THROW(parse(R"({"f2": {"targets": []}})"), ConfigError);
   EXPECT_THROW(parse(R"({"f2": {"targets": [{"x": 1}]}})"), ConfigError);  // y required
+  EXPECT_THROW(parse(R"({"episode": {"duration": 5, "stop_hold": 5}})"), ConfigError);  // no walk left
+  EXPECT_DOUBLE_EQ(parse(R"({"episode": {"duration": 5, "stop_hold": 2}})").episode.stop_hold, 2.0);
+  EXPECT_FALSE(to_json(parse("{}")).at("episode").contains("stop_hold"));  // written only when set
+  EXPECT_EQ(to_json(parse(R"({"episode": {"stop_hold": 1.5}})")).at("episode").at("stop_hold"), 1.5);
   try {
     parse(R"({"shake": {"threshold": 0.5}})");
     FAIL() << "no throw";

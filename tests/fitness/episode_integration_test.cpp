@@ -58,6 +58,36 @@ TEST(EpisodeIntegration, ShortF1EpisodeAgainstTheSimulator) {
   EXPECT_NEAR(second.result->start.x, -5.0, 0.1);
 }
 
+// stop_hold: the last seconds of an F1 episode request a stop, so the robot covers less ground
+// than in the same episode walked to its end, and the hand-tuned walk (configs/walk/default.json)
+// stops without falling.
+TEST(EpisodeIntegration, StopHoldEndsTheEpisodeStanding) {
+  SimServer sim;
+  ASSERT_TRUE(sim.ok()) << "gaitswarm sim did not start";
+  EpisodeGoal goal;
+  goal.kind = EpisodeGoal::Kind::Duration;
+  goal.time_limit = 5.0;
+  const Eigen::Vector3d start(-5.0, 0.0, 0.0);
+  const std::filesystem::path walk_dir = std::filesystem::path(GAITSWARM_SOURCE_DIR) / "configs/walk";
+  const auto hand_tuned = walk_engine::load_walk_parameters(
+      walk_dir / "default.json", walk_engine::load_parameter_table(walk_dir / "parameters.json"));
+  double progress[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    RunnerOptions o = sim.options();
+    o.fitness.episode.stop_hold = k == 0 ? 0.0 : 2.5;
+    EpisodeRunner runner(o);
+    ASSERT_FALSE(runner.connect().has_value());
+    const EpisodeOutcome out = runner.run(hand_tuned, goal, start, 11);
+    ASSERT_TRUE(out.ok()) << out.error->message;
+    EXPECT_FALSE(out.result->fell) << "stop_hold " << o.fitness.episode.stop_hold;
+    progress[k] = out.result->progress;
+  }
+  // The default walks about 0.4 m/s: ~2 m in 5 s, ~1 m when it stops after 2.5 s (plus its stop).
+  EXPECT_GT(progress[0], 1.5);
+  EXPECT_LT(progress[1], progress[0] - 0.5);
+  EXPECT_GT(progress[1], 0.5);
+}
+
 // Layered learning's two sets in one walk: the straight set while heading for the target, the
 // turning set while turning toward it (a target 90 degrees to the left); the episode counts the
 // switches, and without a switch configured there are none.

@@ -36,6 +36,7 @@ struct EpisodeParams {
   double jitter_xy = 0.05;        ///< m: start position jitter, uniform in [-j, j] per axis (seeded)
   double jitter_yaw = 0.0873;     ///< rad (5 deg): start heading jitter, uniform in [-j, j]
   double duration = 10.0;         ///< s: walking time of an F1 episode (F2: targets.time_limit)
+  double stop_hold = 0.0;         ///< s: an F1 episode's last stop_hold s request a stop (0: it walks to the end)
   double settle_time = 1.0;       ///< s: standing after the reset before the walk starts
   double prepose_time = 0.3;      ///< s: joints driven to the stance before the robot is moved
   int trials = 1;                 ///< trials averaged per evaluation (different seeds)
