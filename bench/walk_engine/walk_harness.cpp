@@ -165,6 +165,11 @@ int main(int argc, char** argv) {
   app.add_option("--waypoints", waypoints_text, "x,y;x,y;... targets relative to the start (start heading = +x)");
   app.add_flag("--no-steer", no_steer, "straight walk without heading control");
   app.add_flag("--absolute-yaw", absolute_yaw, "feed the sim's torso yaw to the heading estimator (like myorien)");
+  std::string switch_file;
+  double switch_at = 0, switch_blend = 0.5;
+  app.add_option("--switch-params", switch_file, "walk config to switch to while walking (set_parameters)");
+  app.add_option("--switch-at", switch_at, "walk time of the switch (s)");
+  app.add_option("--switch-blend", switch_blend, "blend time of the switch (s)");
   CLI11_PARSE(app, argc, argv);
 
   const auto table = we::load_parameter_table(table_file);
@@ -179,6 +184,12 @@ int main(int argc, char** argv) {
   plan.waypoints = waypoints_text.empty() ? std::vector<we::Waypoint>{} : parse_waypoints(waypoints_text);
   plan.steer = !no_steer && plan.path.empty() && plan.waypoints.empty() && side == 0 && turn == 0;
   plan.absolute_yaw = absolute_yaw;
+  if (!switch_file.empty()) {
+    plan.switch_params = we::load_walk_parameter_file(
+        switch_file, we::load_walk_parameters("configs/walk/default.json", table), table);
+    plan.switch_at = switch_at;
+    plan.switch_blend = switch_blend;
+  }
   std::mt19937 rng(seed);
   std::ofstream out;
   if (!csv.empty()) {

@@ -97,6 +97,7 @@ TrialResult run_trial(const we::WalkParameters& params, const WalkPlan& plan, co
   we::WaypointFollower follower(plan.waypoints);
   TrialResult res;
   double walk_start = -1;
+  bool switched = false;
   Eigen::Vector3d p0 = Eigen::Vector3d::Zero(), p_last = Eigen::Vector3d::Zero();
   for (int k = 0;; ++k) {
     if (pending.size() == 2) {
@@ -127,6 +128,10 @@ TrialResult run_trial(const we::WalkParameters& params, const WalkPlan& plan, co
       } else {
         req = path_request(plan, t, walk_start);
       }
+    }
+    if (plan.switch_params && !switched && walk_start >= 0 && t - walk_start >= plan.switch_at) {
+      engine.set_parameters(*plan.switch_params, plan.switch_blend);
+      switched = true;
     }
     const auto o = engine.update(sensors, req);
     pending.push_back(o.velocity);

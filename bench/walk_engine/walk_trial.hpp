@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -50,6 +51,11 @@ struct WalkPlan {
   /// Feed the sim's torso yaw to the HeadingEstimator every cycle (like myorien); otherwise only
   /// on the first cycle, then gyro yaw alone.
   bool absolute_yaw = false;
+  /// Gait switch: at walk time switch_at (s) the engine blends to switch_params over
+  /// switch_blend s (WalkEngine::set_parameters). None when switch_params is empty.
+  std::optional<walk_engine::WalkParameters> switch_params;
+  double switch_at = 0;
+  double switch_blend = 0.5;
 };
 
 /// Torso start pose (World::place_robot).

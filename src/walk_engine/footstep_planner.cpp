@@ -41,7 +41,10 @@ StepCommand FootstepPlanner::target(const WalkRequest& r) const {
 std::optional<Footstep> FootstepPlanner::next(const Footstep& support, const Footstep& swing_from,
                                               const WalkRequest& request) {
   const StepCommand goal = target(request);
-  command_.dx = approach(command_.dx, goal.dx, params_.max_forward_change);
+  // The forward step grows by at most max_forward_change and shrinks (toward zero, or through
+  // zero to a step of the other sign) by at most max_forward_decrease per step.
+  const bool shrinking = std::abs(goal.dx) < std::abs(command_.dx) || goal.dx * command_.dx < 0;
+  command_.dx = approach(command_.dx, goal.dx, shrinking ? params_.max_forward_decrease : params_.max_forward_change);
   command_.dy = approach(command_.dy, goal.dy, params_.max_side_change);
   command_.turn = approach(command_.turn, goal.turn, params_.max_turn_change);
 

@@ -69,8 +69,10 @@ TEST(EpisodeIntegration, StopHoldEndsTheEpisodeStanding) {
   goal.time_limit = 5.0;
   const Eigen::Vector3d start(-5.0, 0.0, 0.0);
   const std::filesystem::path walk_dir = std::filesystem::path(GAITSWARM_SOURCE_DIR) / "configs/walk";
-  const auto hand_tuned = walk_engine::load_walk_parameters(
+  auto hand_tuned = walk_engine::load_walk_parameters(
       walk_dir / "default.json", walk_engine::load_parameter_table(walk_dir / "parameters.json"));
+  // A stop in a few steps (0.02 m shorter per step), so that the stop fits the episode.
+  hand_tuned.max_forward_decrease = 0.02;
   double progress[2] = {0, 0};
   for (int k = 0; k < 2; ++k) {
     RunnerOptions o = sim.options();

@@ -126,7 +126,13 @@ TEST(WalkEngine, WalksForwardWithContinuousPlanAndEvents) {
   double last_com_x = 0;
   bool ik_ok = true;
   double max_swing = 0;
-  for (int k = 0; k < 400; ++k) {
+  // The stop: forward steps shrinking by max_forward_decrease from step_length to zero.
+  double stop_distance = 0;
+  int stop_steps = 0;
+  for (double dx = p.step_length - p.max_forward_decrease; dx > 1e-9; dx -= p.max_forward_decrease, ++stop_steps)
+    stop_distance += dx;
+  const int stop_cycles = static_cast<int>(((stop_steps + 2) * p.step_period() + p.stop_time) / 0.02) + 10;
+  for (int k = 0; k < 300 + stop_cycles; ++k) {
     j.apply_and_step();
     s.time = 0.02 * k;
     s.joints = j.q;
@@ -149,9 +155,9 @@ TEST(WalkEngine, WalksForwardWithContinuousPlanAndEvents) {
   EXPECT_NEAR(max_swing, p.swing_height, 1e-3);
   EXPECT_GT(events, 20);
   EXPECT_EQ(engine.phase(), we::WalkPhase::Standing);  // stopped after the request went to zero
-  // ~5 s of walking at up to 0.4 m/s (ramp-up included).
-  EXPECT_GT(last_com_x, 1.2);
-  EXPECT_LT(last_com_x, 2.6);
+  // ~6 s of walking at up to 0.44 m/s (ramp-up included), then the stop.
+  EXPECT_GT(last_com_x, 1.2 + stop_distance);
+  EXPECT_LT(last_com_x, 2.6 + stop_distance);
 }
 
 // The perceptor clock as the server prints it: two decimals.

@@ -84,14 +84,45 @@ TEST(FootstepPlanner, StopDecaysAndEndsParallel) {
   const auto before = steps.size();
   auto stop = run(fp, steps.back(), steps[steps.size() - 2], {}, 30);
   ASSERT_LT(stop.size(), 30u) << "the stop must end";
-  // No jump: the first stopping step is at most max_forward_change shorter than the last one.
+  // No jump: every stopping step is at most max_forward_decrease shorter than the one before.
   const double last = we::relative(steps[before - 2].pose, steps[before - 1].pose).x;
   const double first = we::relative(stop[1].pose, stop[2].pose).x;
-  EXPECT_LE(last - first, w.p.max_forward_change + 1e-12);
+  EXPECT_NEAR(last - first, w.p.max_forward_decrease, 1e-12);
+  for (std::size_t i = 3; i < stop.size(); ++i) {
+    const double shrink = we::relative(stop[i - 2].pose, stop[i - 1].pose).x - we::relative(stop[i - 1].pose, stop[i].pose).x;
+    EXPECT_GE(shrink, -1e-12);
+    EXPECT_LE(shrink, w.p.max_forward_decrease + 1e-12);
+  }
   const auto rel = we::relative(stop[stop.size() - 2].pose, stop.back().pose);
   EXPECT_NEAR(rel.x, 0, 1e-9);
   EXPECT_NEAR(rel.yaw, 0, 1e-9);
   EXPECT_NEAR(std::abs(rel.y), w.p.step_width, 1e-9);
+}
+
+TEST(FootstepPlanner, ForwardStepGrowsAndShrinksAtTheirOwnRates) {
+  Walk w;
+  w.p.max_forward_change = 0.02;
+  w.p.max_forward_decrease = 0.005;
+  we::FootstepPlanner fp(w.p);
+  // Growth: 0.02 m per step up to step_length (0.08 m), so 0.02, 0.04, 0.06, 0.08.
+  auto steps = run(fp, w.right, w.left, {1.0, 0, 0}, 4);
+  ASSERT_EQ(steps.size(), 6u);
+  for (std::size_t i = 2; i < steps.size(); ++i)
+    EXPECT_NEAR(we::relative(steps[i - 1].pose, steps[i].pose).x, 0.02 * static_cast<double>(i - 1), 1e-12);
+  // Shrink to a slower request (0.04 m per step) at 0.005 m per step, then backwards: down
+  // through zero at the shrink rate, and the backward step grows at the growth rate again.
+  const double period = w.p.step_period();
+  auto slow = run(fp, steps.back(), steps[steps.size() - 2], {0.04 / period, 0, 0}, 3);
+  for (std::size_t i = 2; i < slow.size(); ++i)
+    EXPECT_NEAR(we::relative(slow[i - 1].pose, slow[i].pose).x, 0.08 - 0.005 * static_cast<double>(i - 1), 1e-12);
+  we::FootstepPlanner back(w.p);
+  auto fwd = run(back, w.right, w.left, {1.0, 0, 0}, 1);  // one 0.02 m step
+  auto rev = run(back, fwd.back(), fwd[fwd.size() - 2], {-1.0, 0, 0}, 6);
+  std::vector<double> dx;
+  for (std::size_t i = 2; i < rev.size(); ++i) dx.push_back(we::relative(rev[i - 1].pose, rev[i].pose).x);
+  const std::vector<double> expected{0.015, 0.010, 0.005, 0.0, -0.02, -0.04};
+  ASSERT_EQ(dx.size(), expected.size());
+  for (std::size_t i = 0; i < dx.size(); ++i) EXPECT_NEAR(dx[i], expected[i], 1e-12) << "step " << i;
 }
 
 TEST(ComPlanner, MultistepTrajectoryIsContinuousAndFollowsTheFeet) {

@@ -69,7 +69,7 @@ TEST(WorldWalk, DefaultGaitWalksForwardStraightAndStopsStanding) {
   const std::string src = GAITSWARM_SOURCE_DIR;
   const auto table = we::load_parameter_table(src + "/configs/walk/parameters.json");
   const auto params = we::load_walk_parameters(src + "/configs/walk/default.json", table);
-  const WalkRun r = walk(params, 4.0, 1.5);
+  const WalkRun r = walk(params, 4.0, 6.0);
   EXPECT_GT(r.min_z, 0.28) << "fell";
   EXPECT_GT(r.forward, 1.2);      // >= 0.3 m/s over 4 s including the start ramp
   EXPECT_LT(std::abs(r.lateral), 0.15);
@@ -82,7 +82,7 @@ TEST(WorldWalk, DefaultGaitWalksForwardInFastPhysics) {
   const std::string src = GAITSWARM_SOURCE_DIR;
   const auto table = we::load_parameter_table(src + "/configs/walk/parameters.json");
   const auto params = we::load_walk_parameters(src + "/configs/walk/default.json", table);
-  const WalkRun r = walk(params, 4.0, 1.5, sim::PhysicsMode::Fast);
+  const WalkRun r = walk(params, 4.0, 6.0, sim::PhysicsMode::Fast);
   EXPECT_GT(r.min_z, 0.28) << "fell";
   EXPECT_GT(r.forward, 1.2);
   EXPECT_LT(std::abs(r.lateral), 0.15);

@@ -38,7 +38,11 @@ struct WalkParameters {
   double zmp_heel = -0.02;             ///< p_sx,min of Eq. (2), m from the foot centre
   double zmp_toe = 0.02;               ///< p_sx,max of Eq. (2), m
   double max_side_step = 0.04;         ///< lateral step limit per step (paper: 0.04), m
-  double max_forward_change = 0.02;    ///< max change of the forward step per step, m
+  double max_forward_change = 0.02;    ///< max growth of the forward step per step, m
+  /// Max shrink of the forward step per step (slowing down and stopping), m. Slower than the
+  /// growth: a fast gait that stops in a few steps keeps momentum its LIPM plan does not have
+  /// and falls forward (docs/walk_engine.md, "Stopping a fast gait").
+  double max_forward_decrease = 0.003;
   double max_side_change = 0.02;       ///< max change of the side step per step, m
   double max_turn_change = 0.0873;     ///< max change of the turn per step, rad
   double torso_pitch = 0.0;            ///< forward lean of the torso, rad
