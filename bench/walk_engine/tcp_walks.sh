@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # N straight walks of `gaitswarm walk` over TCP, each against a fresh `gaitswarm sim --training`,
 # beam yaw spread over -10..10 deg and y over -0.05..0.05 m; prints one line per walk and a summary
-# (reached, falls, mean / min / max speed). Optional env WRAP prefixes the walk client (for example
+# (reached, falls, stopped standing, mean / min / max speed to the stop request). Optional env WRAP prefixes the walk client (for example
 # WRAP="strace -f -o /dev/null" to run it about ten times slower: the walk must not change);
 # PARAMS names the gait file (default: the walk's default). Physics "rcssserver3d" walks against a
 # real rcssserver3d started by the launcher in $GAITSWARM_RCSSSERVER3D (default
@@ -46,6 +46,6 @@ done | tee "$tmp/all.txt"
 awk -v d="$distance" '{ s = $0; gsub(/.*"distance_m":/, "", s); dist = s + 0
        f = ($0 ~ /"fell":true/); s = $0; gsub(/.*"speed_mps":/, "", s); v = s + 0
        n++; falls += f; if (dist >= d) { r++; sum += v; if (r == 1 || v < lo) lo = v; if (r == 1 || v > hi) hi = v }
-       errors += ($0 ~ /"error":true/) }
-     END { printf "summary walks %d reached %d falls %d errors %d mean_speed_mps %.4f min %.4f max %.4f\n",
-           n, r, falls, errors, r ? sum / r : 0, lo, hi }' "$tmp/all.txt"
+       errors += ($0 ~ /"error":true/); stood += ($0 ~ /"stopped_standing":true/) }
+     END { printf "summary walks %d reached %d falls %d stopped_standing %d errors %d mean_speed_mps %.4f min %.4f max %.4f\n",
+           n, r, falls, stood, errors, r ? sum / r : 0, lo, hi }' "$tmp/all.txt"

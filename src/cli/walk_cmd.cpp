@@ -15,7 +15,7 @@ void add_walk(CLI::App& app, int& exit_code) {
   sub->add_option("--forward", o->forward, "forward speed request, m/s (clamped to step_length per step)")->capture_default_str();
   sub->add_option("--side", o->side, "sideways speed request, m/s, + = left")->capture_default_str();
   sub->add_option("--turn", o->turn, "turn rate request, rad/s, + = left")->capture_default_str();
-  sub->add_option("--distance", o->distance, "stop after this distance, m")->capture_default_str();
+  sub->add_option("--distance", o->distance, "stop after this distance, m (then the robot must come to a stand and hold it 1 s)")->capture_default_str();
   sub->add_option("--time", o->time, "stop after this walking time, s")->capture_default_str();
   sub->add_option("--host", o->host, "simulator host (default: start an own `gaitswarm sim --training`)");
   sub->add_option("--port", o->port, "agent port")->capture_default_str();
@@ -24,7 +24,7 @@ void add_walk(CLI::App& app, int& exit_code) {
   sub->add_option("--start-x", o->start_x, "beam x, m (team frame)")->capture_default_str();
   sub->add_option("--start-y", o->start_y, "beam y, m")->capture_default_str();
   sub->add_option("--start-yaw", o->start_yaw_deg, "beam heading, deg (0 = toward the opponent goal)")->capture_default_str();
-  sub->add_option("--json", o->json, "write {distance_m, time_s, speed_mps, fell, settle_s (standing before the walk)} here");
+  sub->add_option("--json", o->json, "write {distance_m, time_s, speed_mps (to the stop request), fell, stopped_standing, final_distance_m (after the stop), settle_s (standing before the walk)} here");
   sub->add_option("--physics", o->physics, "physics of the own simulator (without --host): exact (as rcssserver3d) or fast (screening only, "
                   "flatters gaits: docs/simulator.md)")
       ->check(CLI::IsMember({"exact", "fast"}))

@@ -38,9 +38,15 @@ namespace {
 namespace we = walk_engine;
 
 struct WalkResult {
-  double distance = 0, time = 0;
+  double distance = 0, time = 0;  ///< walked when the stop was requested, m and s
+  double final_distance = 0;      ///< at the end, after the stop, m
   bool fell = false, absolute = false;
+  bool stood = false;  ///< came to a stand and held it for kStandHold without falling
 };
+
+/// After the stop request: the longest stop the walk waits for, and how long the robot must then
+/// stand (a gait that falls just after its last step has not stopped).
+constexpr double kStopWait = 8.0, kStandHold = 1.0;  // s
 
 std::error_code send_velocities(simspark::Connection& c, const we::JointArray& v, int type) {
   std::vector<simspark::AgentCommand> cmds;
@@ -100,9 +106,11 @@ bool open_walk(simspark::Connection& conn) {
 void report_walk(const WalkOptions& o, const WalkResult& res, double settle) {
   const double speed = res.time > 0 ? res.distance / res.time : 0;
   std::cout << "distance_m " << res.distance << " time_s " << res.time << " speed_mps " << speed << " fell "
-            << (res.fell ? "yes" : "no") << (res.absolute ? "" : " (no mypos from the server: distance unknown)") << "\n";
+            << (res.fell ? "yes" : "no") << " stopped_standing " << (res.stood ? "yes" : "no") << " final_distance_m "
+            << res.final_distance << (res.absolute ? "" : " (no mypos from the server: distance unknown)") << "\n";
   if (!o.json.empty()) {
     const nlohmann::json j = {{"distance_m", res.distance}, {"time_s", res.time}, {"speed_mps", speed}, {"fell", res.fell},
+                              {"stopped_standing", res.stood}, {"final_distance_m", res.final_distance},
                               {"settle_s", settle},
                               {"physics", o.host.empty() ? o.physics : "external " + o.host + ":" + std::to_string(o.port)}};
     std::ofstream(o.json) << j.dump(2) << "\n";
@@ -135,7 +143,7 @@ int run_walk(const WalkOptions& o) {
   simspark::Perception frame;
   WalkResult res;
   std::optional<Eigen::Vector2d> start_pos, last_pos;
-  double start_time = -1, start_yaw = 0, stop_at = -1;
+  double start_time = -1, start_yaw = 0, stop_at = -1, stand_at = -1;
   // The fall rule of the fitness episodes (configs/fitness/f1.json "fall"), so that `walk` and
   // `eval` agree about a fall.
   const auto fc = fitness::load_fitness_config(we::find_config_dir() / "fitness/f1.json");
@@ -185,7 +193,8 @@ int run_walk(const WalkOptions& o) {
       }
     }
     if (start_pos && last_pos) {
-      res.distance = (*last_pos - *start_pos).norm();
+      res.final_distance = (*last_pos - *start_pos).norm();
+      if (stop_at < 0) res.distance = res.final_distance;
       res.absolute = true;
     }
     tilt.update(sensors.gyro, sensors.acc, 0.02);  // one 20 ms cycle per frame
@@ -193,7 +202,9 @@ int run_walk(const WalkOptions& o) {
         frame.see && frame.see->mypos ? std::optional<double>(frame.see->mypos->z()) : std::nullopt;
     if (fall.update(t, tilt.tilt(), head_z)) res.fell = true;
     if (stop_at < 0 && (res.fell || res.distance >= o.distance || res.time >= o.time)) stop_at = t;
-    if (stop_at >= 0 && (res.fell || engine.phase() == we::WalkPhase::Standing || t > stop_at + 3.0)) break;
+    if (stop_at >= 0 && stand_at < 0 && engine.phase() == we::WalkPhase::Standing) stand_at = t;
+    if (stand_at >= 0 && !res.fell && t >= stand_at + kStandHold) res.stood = true;
+    if (stop_at >= 0 && (res.fell || res.stood || t > stop_at + kStopWait + kStandHold)) break;
     const auto out = engine.update(sensors, req);
     if (telemetry) {
       // The engine's plan frame is its stance at the first cycle; the robot stands still until

@@ -118,6 +118,9 @@ TEST_F(GaitRun, TrainsAGaitAndTheResultWalks) {
   ASSERT_FALSE(w.is_discarded()) << log("walk.log");
   EXPECT_FALSE(w.at("fell").get<bool>());
   EXPECT_GE(w.at("distance_m").get<double>(), 2.0);
+  // The walk ends with a stop: the robot comes to a stand and holds it, a little further on.
+  EXPECT_TRUE(w.at("stopped_standing").get<bool>()) << w.dump(2);
+  EXPECT_GE(w.at("final_distance_m").get<double>(), w.at("distance_m").get<double>() - 0.02) << w.dump(2);
 }
 
 // Training is reproducible for a seed: every evaluation of a second run (fresh simulators, other
