@@ -8,7 +8,9 @@
 #include <cmath>
 #include <csignal>
 #include <ctime>
+#include <cstdio>
 #include <iostream>
+#include <limits>
 #include <optional>
 
 #include "gaitswarm/common/error.hpp"
@@ -143,15 +145,43 @@ struct Optimisation {
   bool interrupted = false;
 };
 
+/// The best-so-far walk of a gait run after an improvement, as a gait file that eval and walk
+/// read: DIR/best_so_far/<alg>_seed<S>_e<N>.json, N the evaluations so far. Evaluations-to-target
+/// (a speed in the test protocol, not a fitness) are measured on these files afterwards.
+void write_best_so_far(const fs::path& dir, const std::string& alg, std::uint64_t seed, std::int64_t evaluations,
+                       double elapsed_s, const optim::PbestEntry& best, const std::vector<std::string>& names,
+                       const json& describe) {
+  json params = json::object();
+  for (std::size_t d = 0; d < best.position.size() && d < names.size(); ++d) params[names[d]] = best.position[d];
+  char n[32];
+  std::snprintf(n, sizeof n, "_e%06lld.json", static_cast<long long>(evaluations));
+  const fs::path sub = dir / "best_so_far";
+  fs::create_directories(sub);
+  json j = {{"algorithm", alg},        {"seed", seed},
+            {"evaluations", evaluations}, {"best_evaluation", best.origin},
+            {"elapsed_s", elapsed_s},  {"fitness", pso::from_cost(pso::Sense::maximise, best.cost)},
+            {"parameters", params}};
+  if (!describe.is_null()) j["describe"] = describe;  // its base, as in best_<alg>.json
+  atomic_write_file(sub / (alg + "_seed" + std::to_string(seed) + n), j.dump(2) + "\n");
+}
+
 /// One optimisation run of `alg` with `seed` on `ev`.
 CompareRun run_one(const CompareConfig& cfg, optim::Algorithm alg, std::uint64_t seed, ParallelEvaluator& ev,
-                  const std::string& head, std::int64_t done_evals, double total_evals, Progress& progress) {
+                  const std::string& head, std::int64_t done_evals, double total_evals, Progress& progress,
+                  const fs::path& dir) {
   const bool gait = cfg.is_gait();
   const optim::RunConfig rc = cfg.run_config(alg, seed);
   auto opt = optim::make_optimizer(rc, ev.backend().box(), ev.backend().init_box());
   ev.begin_run(seed);
   const auto t0 = Clock::now();
+  const std::vector<std::string> names = ev.backend().parameter_names();
+  double recorded = std::numeric_limits<double>::infinity();
   ev.on_batch = [&](std::int64_t e, double best) {
+    if (gait && ev.best().valid() && ev.best().cost < recorded) {
+      recorded = ev.best().cost;
+      write_best_so_far(dir, optim::to_string(alg), seed, e, std::chrono::duration<double>(Clock::now() - t0).count(),
+                        ev.best(), names, ev.backend().describe(ev.best().position));
+    }
     const double all = static_cast<double>(done_evals + e);
     const double el = progress.elapsed();
     const double rate = el > 0 ? all / el : 0;
@@ -177,6 +207,9 @@ CompareRun run_one(const CompareConfig& cfg, optim::Algorithm alg, std::uint64_t
   }
   rec.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   rec.failed_evaluations = ev.failed_evaluations();
+  if (gait && rec.best.valid() && rec.best.cost < recorded)  // an improvement in the last batch
+    write_best_so_far(dir, rec.algorithm, seed, rec.evaluations, rec.wall_s, rec.best, names,
+                      ev.backend().describe(rec.best.position));
   return rec;
 }
 
@@ -205,7 +238,7 @@ Optimisation optimise_all(const CompareConfig& cfg, const fs::path& dir, Progres
       ++run_index;
       const std::string head = "run " + std::to_string(run_index) + "/" + std::to_string(total_runs) + " " +
                                optim::to_string(alg) + " seed " + std::to_string(seed);
-      CompareRun rec = run_one(cfg, alg, seed, ev, head, done_evals, total_evals, progress);
+      CompareRun rec = run_one(cfg, alg, seed, ev, head, done_evals, total_evals, progress, dir);
       o.interrupted = o.interrupted || !rec.complete;
       done_evals += rec.evaluations;
       progress.show(head + (rec.complete ? " done" : " interrupted") + ": " + std::to_string(rec.evaluations) +

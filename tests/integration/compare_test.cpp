@@ -1,5 +1,6 @@
 // `gaitswarm compare` end to end with real processes: a tiny gait comparison (own simulators, the
 // NAO episode backend, the test protocols), a benchmark-function comparison, config errors, Ctrl-C.
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -123,6 +124,26 @@ TEST_F(CompareRun, TinyGaitComparisonWritesCurvesBestWalksAndTables) {
     if (alg == "pclpso") {
       EXPECT_GT(best.at("fitness").get<double>(), 0.5);
     }
+    // A gait file after every improvement: increasing evaluations and fitness, the last one the
+    // run's best walk.
+    std::vector<fs::path> so_far;
+    for (const auto& e : fs::directory_iterator(out / "best_so_far"))
+      if (e.path().filename().string().rfind(alg + "_seed1_e", 0) == 0) so_far.push_back(e.path());
+    std::sort(so_far.begin(), so_far.end());
+    ASSERT_FALSE(so_far.empty()) << alg;
+    double last_fitness = -1e300;
+    long last_evaluations = 0;
+    for (const auto& f : so_far) {
+      const json j = read(f);
+      ASSERT_FALSE(j.is_discarded()) << f;
+      EXPECT_GT(j.at("evaluations").get<long>(), last_evaluations) << f;
+      EXPECT_GT(j.at("fitness").get<double>(), last_fitness) << f;
+      EXPECT_EQ(j.at("parameters").size(), 13u) << f;
+      last_evaluations = j.at("evaluations").get<long>();
+      last_fitness = j.at("fitness").get<double>();
+    }
+    EXPECT_NEAR(last_fitness, best.at("fitness").get<double>(), 1e-9) << alg;
+    EXPECT_EQ(read(so_far.back()).at("parameters"), best.at("parameters")) << alg;
   }
   const json summary = read(out / "summary.json");
   ASSERT_FALSE(summary.is_discarded());
