@@ -8,7 +8,6 @@
 #include <cmath>
 #include <csignal>
 #include <ctime>
-#include <cstdio>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -145,26 +144,6 @@ struct Optimisation {
   bool interrupted = false;
 };
 
-/// The best-so-far walk of a gait run after an improvement, as a gait file that eval and walk
-/// read: DIR/best_so_far/<alg>_seed<S>_e<N>.json, N the evaluations so far. Evaluations-to-target
-/// (a speed in the test protocol, not a fitness) are measured on these files afterwards.
-void write_best_so_far(const fs::path& dir, const std::string& alg, std::uint64_t seed, std::int64_t evaluations,
-                       double elapsed_s, const optim::PbestEntry& best, const std::vector<std::string>& names,
-                       const json& describe) {
-  json params = json::object();
-  for (std::size_t d = 0; d < best.position.size() && d < names.size(); ++d) params[names[d]] = best.position[d];
-  char n[32];
-  std::snprintf(n, sizeof n, "_e%06lld.json", static_cast<long long>(evaluations));
-  const fs::path sub = dir / "best_so_far";
-  fs::create_directories(sub);
-  json j = {{"algorithm", alg},        {"seed", seed},
-            {"evaluations", evaluations}, {"best_evaluation", best.origin},
-            {"elapsed_s", elapsed_s},  {"fitness", pso::from_cost(pso::Sense::maximise, best.cost)},
-            {"parameters", params}};
-  if (!describe.is_null()) j["describe"] = describe;  // its base, as in best_<alg>.json
-  atomic_write_file(sub / (alg + "_seed" + std::to_string(seed) + n), j.dump(2) + "\n");
-}
-
 /// One optimisation run of `alg` with `seed` on `ev`.
 CompareRun run_one(const CompareConfig& cfg, optim::Algorithm alg, std::uint64_t seed, ParallelEvaluator& ev,
                   const std::string& head, std::int64_t done_evals, double total_evals, Progress& progress,
@@ -179,7 +158,7 @@ CompareRun run_one(const CompareConfig& cfg, optim::Algorithm alg, std::uint64_t
   ev.on_batch = [&](std::int64_t e, double best) {
     if (gait && ev.best().valid() && ev.best().cost < recorded) {
       recorded = ev.best().cost;
-      write_best_so_far(dir, optim::to_string(alg), seed, e, std::chrono::duration<double>(Clock::now() - t0).count(),
+      report::write_compare_best_so_far(dir, optim::to_string(alg), seed, e, std::chrono::duration<double>(Clock::now() - t0).count(),
                         ev.best(), names, ev.backend().describe(ev.best().position));
     }
     const double all = static_cast<double>(done_evals + e);
@@ -208,7 +187,7 @@ CompareRun run_one(const CompareConfig& cfg, optim::Algorithm alg, std::uint64_t
   rec.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   rec.failed_evaluations = ev.failed_evaluations();
   if (gait && rec.best.valid() && rec.best.cost < recorded)  // an improvement in the last batch
-    write_best_so_far(dir, rec.algorithm, seed, rec.evaluations, rec.wall_s, rec.best, names,
+    report::write_compare_best_so_far(dir, rec.algorithm, seed, rec.evaluations, rec.wall_s, rec.best, names,
                       ev.backend().describe(rec.best.position));
   return rec;
 }

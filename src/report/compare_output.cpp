@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <iomanip>
 #include <numbers>
@@ -120,6 +121,39 @@ std::vector<std::string> write_compare_plot(const fs::path& dir, const CompareSe
   return plotted;
 }
 
+namespace {
+
+/// {name: value} of a position; x0..x(D-1) past the names, as problem::default_names.
+json named_parameters(const std::vector<double>& position, const std::vector<std::string>& names) {
+  json params = json::object();
+  for (std::size_t d = 0; d < position.size(); ++d) {
+    std::string fallback = std::to_string(d);
+    fallback.insert(fallback.begin(), 'x');
+    params[d < names.size() ? names[d] : fallback] = position[d];
+  }
+  return params;
+}
+
+}  // namespace
+
+void write_compare_best_so_far(const fs::path& dir, const std::string& algorithm, std::uint64_t seed,
+                               std::int64_t evaluations, double elapsed_s, const pso::PbestEntry& best,
+                               const std::vector<std::string>& names, const json& describe) {
+  char n[32];
+  std::snprintf(n, sizeof n, "_e%06lld.json", static_cast<long long>(evaluations));
+  const fs::path sub = dir / "best_so_far";
+  fs::create_directories(sub);
+  json j = {{"algorithm", algorithm},
+            {"seed", seed},
+            {"evaluations", evaluations},
+            {"best_evaluation", best.origin},
+            {"elapsed_s", elapsed_s},
+            {"fitness", pso::from_cost(pso::Sense::maximise, best.cost)},
+            {"parameters", named_parameters(best.position, names)}};
+  if (!describe.is_null()) j["describe"] = describe;
+  gaitswarm::atomic_write_file(sub / (algorithm + "_seed" + std::to_string(seed) + n), j.dump(2) + "\n");
+}
+
 void write_compare_best(const fs::path& dir, const CompareSetup& setup, const std::vector<CompareRun>& runs,
                         const std::vector<std::string>& names,
                         const std::function<json(const std::string&, std::uint64_t)>& run_config,
@@ -133,12 +167,7 @@ void write_compare_best(const fs::path& dir, const CompareSetup& setup, const st
       if (r.best.valid() && (!best || r.best.cost < best->best.cost)) best = &r;
     }
     if (!best) continue;
-    json params = json::object();
-    for (std::size_t d = 0; d < best->best.position.size(); ++d) {
-      std::string fallback = std::to_string(d);
-      fallback.insert(fallback.begin(), 'x');  // x0..x(D-1), as problem::default_names
-      params[d < names.size() ? names[d] : fallback] = best->best.position[d];
-    }
+    const json params = named_parameters(best->best.position, names);
     char date[32];
     const std::time_t t = std::time(nullptr);
     std::tm tm{};

@@ -86,6 +86,12 @@ void write_compare_best(const std::filesystem::path& dir, const CompareSetup& se
                         const std::vector<std::string>& names,
                         const std::function<nlohmann::json(const std::string&, std::uint64_t)>& run_config,
                         const std::function<nlohmann::json(const std::vector<double>&)>& describe);
+/// best_so_far/<algorithm>_seed<S>_e<N>.json: the best walk of a gait run after an improvement,
+/// N the evaluations so far, with the wall time and the fitness; `describe` (if not null) is its
+/// "describe", so that eval and walk read it on the run's base like best_<algorithm>.json.
+void write_compare_best_so_far(const std::filesystem::path& dir, const std::string& algorithm, std::uint64_t seed,
+                               std::int64_t evaluations, double elapsed_s, const pso::PbestEntry& best,
+                               const std::vector<std::string>& names, const nlohmann::json& describe);
 /// tables.md: the optimisation table, and with `tests` Tables 2 and 3 beside the paper's figures.
 void write_compare_tables(const std::filesystem::path& dir, const CompareSetup& setup, const std::vector<CompareRun>& runs,
                           const CompareTests* tests, bool interrupted);
