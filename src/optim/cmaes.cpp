@@ -1,4 +1,7 @@
 // (mu/mu_w, lambda)-CMA-ES after N. Hansen, "The CMA Evolution Strategy: A Tutorial" (2016).
+// The search runs in box coordinates u = (x - lower) / range, so that sigma_fraction is the same
+// fraction of every variable's range (the tutorial's advice to scale variables alike), and it may
+// restart at its best point when the best stops improving (restart_generations).
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -39,19 +42,15 @@ class Cmaes final : public Optimizer {
     damps_ = 1.0 + 2.0 * std::max(0.0, std::sqrt((mueff_ - 1.0) / (nd + 1.0)) - 1.0) + cs_;
     chin_ = std::sqrt(nd) * (1.0 - 1.0 / (4.0 * nd) + 1.0 / (21.0 * nd * nd));
     mean_.resize(n_);
-    double range = 0.0;
+    scale_.resize(n_);
     for (Eigen::Index d = 0; d < n_; ++d) {
       const auto u = static_cast<std::size_t>(d);
-      mean_[d] = rng_.uniform(init_box.lower[u], init_box.upper[u]);
-      range += box_.range(u);
+      scale_[d] = box_.range(u) > 0 ? box_.range(u) : 1.0;
+      mean_[d] = (rng_.uniform(init_box.lower[u], init_box.upper[u]) - box_.lower[u]) / scale_[d];
     }
-    sigma_ = p.sigma_fraction * range / nd;
-    pc_ = VectorXd::Zero(n_);
-    ps_ = VectorXd::Zero(n_);
-    b_ = MatrixXd::Identity(n_, n_);
-    dd_ = VectorXd::Ones(n_);
-    c_ = MatrixXd::Identity(n_, n_);
-    invsqrt_c_ = MatrixXd::Identity(n_, n_);
+    sigma0_ = p.sigma_fraction;
+    restart_generations_ = p.restart_generations;
+    reset_distribution();
   }
 
   std::string name() const override { return "cmaes"; }
@@ -62,12 +61,13 @@ class Cmaes final : public Optimizer {
     VectorXd z(n_);
     for (int k = 0; k < lambda_; ++k) {
       for (Eigen::Index d = 0; d < n_; ++d) z[d] = rng_.normal();
-      VectorXd x = mean_ + sigma_ * (b_ * dd_.cwiseProduct(z));
+      VectorXd u = (mean_ + sigma_ * (b_ * dd_.cwiseProduct(z))).cwiseMax(0.0).cwiseMin(1.0);
       Point pt(static_cast<std::size_t>(n_));
       for (Eigen::Index d = 0; d < n_; ++d) {
-        const auto u = static_cast<std::size_t>(d);
-        pt[u] = std::clamp(x[d], box_.lower[u], box_.upper[u]);
+        const auto i = static_cast<std::size_t>(d);
+        pt[i] = std::clamp(box_.lower[i] + scale_[d] * u[d], box_.lower[i], box_.upper[i]);
       }
+      pending_u_.push_back(std::move(u));
       pending_.push_back(std::move(pt));
     }
     return pending_;
@@ -79,12 +79,18 @@ class Cmaes final : public Optimizer {
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return costs[a] < costs[b]; });
+    const std::size_t first = order.front();
+    if (std::isfinite(costs[first]) && (!have_best_ || costs[first] < best_cost_)) {
+      have_best_ = true;
+      best_cost_ = costs[first];
+      best_u_ = pending_u_[first];
+      stalled_ = 0;
+    } else {
+      ++stalled_;
+    }
     const VectorXd old = mean_;
     MatrixXd y(n_, mu_);
-    for (int i = 0; i < mu_; ++i) {
-      const Point& x = pending_[order[static_cast<std::size_t>(i)]];
-      y.col(i) = (Eigen::Map<const VectorXd>(x.data(), n_) - old) / sigma_;
-    }
+    for (int i = 0; i < mu_; ++i) y.col(i) = (pending_u_[order[static_cast<std::size_t>(i)]] - old) / sigma_;
     const VectorXd yw = y * weights_;
     mean_ = old + sigma_ * yw;
     ++generation_;
@@ -97,7 +103,7 @@ class Cmaes final : public Optimizer {
     c_ = (1.0 - c1_ - cmu_) * c_ + c1_ * (pc_ * pc_.transpose() + (1.0 - hsig) * cc_ * (2.0 - cc_) * c_) +
          cmu_ * rank_mu;
     sigma_ *= std::exp((cs_ / damps_) * (ps_.norm() / chin_ - 1.0));
-    sigma_ = std::min(sigma_, 1e6 * (box_.range(0) + 1.0));
+    sigma_ = std::min(sigma_, 1e6);
     c_ = 0.5 * (c_ + c_.transpose().eval());
     Eigen::SelfAdjointEigenSolver<MatrixXd> es(c_);
     if (es.info() == Eigen::Success) {
@@ -106,9 +112,31 @@ class Cmaes final : public Optimizer {
       invsqrt_c_ = b_ * dd_.cwiseInverse().asDiagonal() * b_.transpose();
     }
     pending_.clear();
+    pending_u_.clear();
+    if (restart_generations_ > 0 && stalled_ >= restart_generations_ && have_best_) {
+      mean_ = best_u_;
+      reset_distribution();
+      stalled_ = 0;
+      ++restarts_;
+    }
   }
 
+  /// Restarts so far (restart_generations): for the tests and the log.
+  int restarts() const { return restarts_; }
+
  private:
+  /// The initial step size, an identity covariance and empty paths.
+  void reset_distribution() {
+    sigma_ = sigma0_;
+    generation_ = 0;
+    pc_ = VectorXd::Zero(n_);
+    ps_ = VectorXd::Zero(n_);
+    b_ = MatrixXd::Identity(n_, n_);
+    dd_ = VectorXd::Ones(n_);
+    c_ = MatrixXd::Identity(n_, n_);
+    invsqrt_c_ = MatrixXd::Identity(n_, n_);
+  }
+
   SearchBox box_;
   Rng rng_;
   Eigen::Index n_ = 0;
@@ -116,11 +144,16 @@ class Cmaes final : public Optimizer {
   int mu_ = 0;
   VectorXd weights_;
   double mueff_ = 0, cc_ = 0, cs_ = 0, c1_ = 0, cmu_ = 0, damps_ = 0, chin_ = 0;
-  VectorXd mean_, pc_, ps_, dd_;
+  VectorXd mean_, pc_, ps_, dd_, scale_;  // mean_ and the paths in box coordinates
   MatrixXd b_, c_, invsqrt_c_;
-  double sigma_ = 0;
+  double sigma_ = 0, sigma0_ = 0;
   double generation_ = 0;
+  int restart_generations_ = 0, stalled_ = 0, restarts_ = 0;
+  bool have_best_ = false;
+  double best_cost_ = 0;
+  VectorXd best_u_;
   std::vector<Point> pending_;
+  std::vector<VectorXd> pending_u_;
 };
 
 }  // namespace

@@ -17,6 +17,7 @@ void PsoParams::read(ConfigReader& r) {
 void CmaesParams::read(ConfigReader& r) {
   r.read("lambda", lambda, 0, 100000);
   r.read("sigma_fraction", sigma_fraction, 1e-9, 1.0);
+  r.read("restart_generations", restart_generations, 0, 100000);
 }
 
 void GaParams::read(ConfigReader& r) {

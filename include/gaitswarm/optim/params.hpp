@@ -20,7 +20,10 @@ struct PsoParams {
 
 struct CmaesParams {
   int lambda = 0;               ///< population; 0 = 4 + floor(3 ln n); [0, 100000]
-  double sigma_fraction = 0.3;  ///< initial step size / mean box range, (0, 1]
+  double sigma_fraction = 0.3;  ///< initial step size, a fraction of each variable's box range, (0, 1]
+  /// Generations without a new best after which the search restarts at its best point with the
+  /// initial step size and covariance (the restart-from-best of a staged run); 0 = never, [0, 100000].
+  int restart_generations = 0;
   void read(ConfigReader& r);
 };
 
