@@ -50,6 +50,7 @@ class Cmaes final : public Optimizer {
     }
     sigma0_ = p.sigma_fraction;
     restart_generations_ = p.restart_generations;
+    restart_sigma_factor_ = p.restart_sigma_factor;
     reset_distribution();
   }
 
@@ -115,6 +116,7 @@ class Cmaes final : public Optimizer {
     pending_u_.clear();
     if (restart_generations_ > 0 && stalled_ >= restart_generations_ && have_best_) {
       mean_ = best_u_;
+      sigma0_ *= restart_sigma_factor_;
       reset_distribution();
       stalled_ = 0;
       ++restarts_;
@@ -146,7 +148,7 @@ class Cmaes final : public Optimizer {
   double mueff_ = 0, cc_ = 0, cs_ = 0, c1_ = 0, cmu_ = 0, damps_ = 0, chin_ = 0;
   VectorXd mean_, pc_, ps_, dd_, scale_;  // mean_ and the paths in box coordinates
   MatrixXd b_, c_, invsqrt_c_;
-  double sigma_ = 0, sigma0_ = 0;
+  double sigma_ = 0, sigma0_ = 0, restart_sigma_factor_ = 1.0;
   double generation_ = 0;
   int restart_generations_ = 0, stalled_ = 0, restarts_ = 0;
   bool have_best_ = false;

@@ -18,6 +18,7 @@ void CmaesParams::read(ConfigReader& r) {
   r.read("lambda", lambda, 0, 100000);
   r.read("sigma_fraction", sigma_fraction, 1e-9, 1.0);
   r.read("restart_generations", restart_generations, 0, 100000);
+  r.read("restart_sigma_factor", restart_sigma_factor, 1e-6, 1.0);
 }
 
 void GaParams::read(ConfigReader& r) {

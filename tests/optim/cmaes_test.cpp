@@ -61,6 +61,29 @@ TEST(Cmaes, RestartsAtItsBestPointWhenTheBestStalls) {
   }
 }
 
+TEST(Cmaes, EachRestartScalesItsStepSize) {
+  // Flat cost, a restart every generation after the first: the k-th restart samples with
+  // sigma0 * factor^k, here 0.1 * 0.5^k of the range 10.
+  const pso::SearchBox box = pso::SearchBox::uniform(2, 0.0, 10.0);
+  const pso::SearchBox start = pso::SearchBox::uniform(2, 5.0, 5.0 + 1e-9);
+  CmaesParams p;
+  p.lambda = 400;
+  p.sigma_fraction = 0.1;
+  p.restart_generations = 1;
+  p.restart_sigma_factor = 0.5;
+  auto opt = make_cmaes(p, box, start, 5);
+  opt->tell(std::vector<double>(opt->ask().size(), 1.0));  // sets the best
+  opt->tell(std::vector<double>(opt->ask().size(), 1.0));  // stalls: restart 1
+  double expected = 1.0;
+  for (int k = 1; k <= 3; ++k) {
+    expected *= 0.5;
+    const std::vector<Point> pts = opt->ask();
+    EXPECT_NEAR(sample_sd(pts, 0), expected, 0.15 * expected) << "after restart " << k;
+    EXPECT_NEAR(sample_sd(pts, 1), expected, 0.15 * expected) << "after restart " << k;
+    opt->tell(std::vector<double>(pts.size(), 1.0));  // stalls: restart k + 1
+  }
+}
+
 TEST(Cmaes, RestartKeepsSolvingASphere) {
   // Restarts must not stop convergence: on a sphere the best improves every few generations.
   const pso::SearchBox box = pso::SearchBox::uniform(5, -5.0, 5.0);

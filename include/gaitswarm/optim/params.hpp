@@ -24,6 +24,9 @@ struct CmaesParams {
   /// Generations without a new best after which the search restarts at its best point with the
   /// initial step size and covariance (the restart-from-best of a staged run); 0 = never, [0, 100000].
   int restart_generations = 0;
+  /// Each restart's initial step size is the previous one's times this, (0, 1]: 1 restarts as
+  /// wide as the start, 0.5 halves it each time (a staged refinement).
+  double restart_sigma_factor = 1.0;
   void read(ConfigReader& r);
 };
 
