@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "gaitswarm/common/config.hpp"
+#include "gaitswarm/common/log.hpp"
 #include "gaitswarm/common/rng.hpp"
 #include "gaitswarm/optim/algorithms.hpp"
 #include "optim/init_box.hpp"
@@ -119,12 +120,10 @@ class Cmaes final : public Optimizer {
       sigma0_ *= restart_sigma_factor_;
       reset_distribution();
       stalled_ = 0;
-      ++restarts_;
+      logger("cmaes")->info("restart {} at the best point (cost {:.4g}) after {} generations without a new best, sigma {:.3g} of each range",
+                            ++restarts_, best_cost_, restart_generations_, sigma0_);
     }
   }
-
-  /// Restarts so far (restart_generations): for the tests and the log.
-  int restarts() const { return restarts_; }
 
  private:
   /// The initial step size, an identity covariance and empty paths.
